@@ -1,0 +1,190 @@
+!> The facade wrapped for Python by f90wrap: plain arrays and scalars in, preallocated
+!> arrays, a status code and a message out. Every size is checked here, since f2py does not.
+module fuelplan_api
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+  use fp_kinds, only: dp
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_AIRCRAFT, set_error
+  use fp_aircraft, only: NAC, constant_name, constant_required, engine_valid, IX_SW, IX_MTOW, &
+    IX_OEW, IX_VNE, IX_VS, IX_WFIDLE, PHASE_TAKEOFF, PHASE_CRUISE
+  use fp_atmosphere, only: isa_density, density_a14, pressure_altitude_step5
+  use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow
+  implicit none
+  private
+
+  public :: aircraft_size, aircraft_constant_name, aircraft_constant_required, check_aircraft, &
+    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude
+
+contains
+
+  !> NAC, the length of the aircraft constants array.
+  integer function aircraft_size()
+    aircraft_size = NAC
+  end function aircraft_size
+
+  !> The printed name of constant idx (1..NAC), blank outside.
+  subroutine aircraft_constant_name(idx, name)
+    integer, intent(in) :: idx
+    character(len=16), intent(out) :: name
+    name = constant_name(idx)
+  end subroutine aircraft_constant_name
+
+  !> 1 where an aircraft with this engine form needs constant idx, else 0.
+  integer function aircraft_constant_required(engine, idx)
+    integer, intent(in) :: engine, idx
+    aircraft_constant_required = merge(1, 0, constant_required(engine, idx))
+  end function aircraft_constant_required
+
+  !> Check an aircraft's constants: the size of AC, finite values, and the physical signs.
+  subroutine check_aircraft(engine, ac, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    status = FP_OK
+    message = ''
+    if (.not. engine_valid(engine)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: unknown engine form code')
+      return
+    end if
+    if (size(ac) /= NAC) then
+      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size')
+      return
+    end if
+    do i = 1, NAC
+      if (.not. ieee_is_finite(ac(i))) then
+        call set_error(status, message, FP_ERR_AIRCRAFT, trim(constant_name(i))//': not a finite number')
+        return
+      end if
+    end do
+    call positive(IX_SW)
+    if (status /= FP_OK) return
+    call positive(IX_VNE)
+    if (status /= FP_OK) return
+    call positive(IX_VS)
+    if (status /= FP_OK) return
+    call positive(IX_OEW)
+    if (status /= FP_OK) return
+    if (ac(IX_VS) >= ac(IX_VNE)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'VS: stall speed not below VNE')
+    else if (ac(IX_MTOW) <= ac(IX_OEW)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'MTOW: not above OEW')
+    else if (ac(IX_WFIDLE) < 0.0_dp) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'WFIDLE: negative idle fuel flow')
+    end if
+  contains
+    subroutine positive(ix)
+      integer, intent(in) :: ix
+      if (ac(ix) <= 0.0_dp) call set_error(status, message, FP_ERR_AIRCRAFT, &
+        trim(constant_name(ix))//': must be positive')
+    end subroutine positive
+  end subroutine check_aircraft
+
+  !> Section 2.2 / Appendix A: the fuel burn (lb) of each segment i, from its end altitudes
+  !> h1, h2 (ft), end true airspeeds v1, v2 (kt), time t (s), weight w (lb) and mean density
+  !> rho (slug/ft^3), in the configuration flap (deg) and gear_down (0 or 1).
+  subroutine fuel_burn(engine, ac, h1, h2, v1, v2, t, w, rho, flap, gear_down, fps_per_kt, &
+                       burn, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:)
+    real(dp), intent(in) :: h1(:), h2(:), v1(:), v2(:), t(:), w(:), rho(:)
+    real(dp), intent(in) :: flap
+    integer, intent(in) :: gear_down
+    real(dp), intent(in) :: fps_per_kt
+    real(dp), intent(inout) :: burn(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: r1, r2
+    integer :: i, n
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    n = size(burn)
+    if (any([size(h1), size(h2), size(v1), size(v2), size(t), size(w), size(rho)] /= n)) then
+      call set_error(status, message, FP_ERR_SIZE, 'segments: arrays of different sizes')
+      return
+    end if
+    if (.not. ieee_is_finite(flap) .or. flap < 0.0_dp) then
+      call set_error(status, message, FP_ERR_VALUE, 'flap: must be a finite angle >= 0 deg')
+      return
+    end if
+    if (.not. (fps_per_kt > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt: must be positive')
+      return
+    end if
+    do i = 1, n
+      if (.not. (ieee_is_finite(h1(i)) .and. ieee_is_finite(h2(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'altitude: not a finite number')
+      else if (.not. (v1(i) > 0.0_dp .and. v2(i) > 0.0_dp .and. ieee_is_finite(v1(i) + v2(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'velocity: must be a positive finite speed')
+      else if (.not. (t(i) > 0.0_dp .and. ieee_is_finite(t(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'time: must be a positive finite time')
+      else if (.not. (w(i) > 0.0_dp .and. ieee_is_finite(w(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive finite weight')
+      else if (.not. (rho(i) > 0.0_dp .and. ieee_is_finite(rho(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'density: must be a positive finite density')
+      end if
+      if (status /= FP_OK) return
+    end do
+    r1 = drag_multiplier_r1(flap, gear_down /= 0, ac)
+    r2 = drag_multiplier_r2(flap, ac)
+    do i = 1, n
+      burn(i) = segment_burn(engine, h1(i), h2(i), v1(i), v2(i), t(i), w(i), rho(i), r1, r2, ac, fps_per_kt)
+    end do
+  end subroutine fuel_burn
+
+  !> Table 2-1: the maximum fuel flow (lb/s) at altitudes h (ft) for phase 1 takeoff,
+  !> 2 climb, 3 cruise.
+  subroutine fuel_flow_limit(ac, h, phase, flow, status, message)
+    real(dp), intent(in) :: ac(:)
+    real(dp), intent(in) :: h(:)
+    integer, intent(in) :: phase
+    real(dp), intent(inout) :: flow(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    status = FP_OK
+    message = ''
+    if (size(ac) /= NAC .or. size(flow) /= size(h)) then
+      call set_error(status, message, FP_ERR_SIZE, 'fuel_flow_limit: wrong array size')
+      return
+    end if
+    if (phase < PHASE_TAKEOFF .or. phase > PHASE_CRUISE) then
+      call set_error(status, message, FP_ERR_VALUE, 'phase: must be takeoff, climb or cruise')
+      return
+    end if
+    do i = 1, size(h)
+      flow(i) = max_fuel_flow(h(i), phase, ac)
+    end do
+  end subroutine fuel_flow_limit
+
+  !> Standard-atmosphere density (slug/ft^3) at density altitudes h (ft), sea-level rho0.
+  subroutine density_isa(h, rho0, rho)
+    real(dp), intent(in) :: h(:)
+    real(dp), intent(in) :: rho0
+    real(dp), intent(inout) :: rho(:)
+    integer :: i
+    do i = 1, min(size(h), size(rho))
+      rho(i) = isa_density(h(i), rho0)
+    end do
+  end subroutine density_isa
+
+  !> A-14/A-15: density (slug/ft^3) from temperature temp_f (deg F) at flight level hp (ft).
+  subroutine density_actual(temp_f, hp, rho)
+    real(dp), intent(in) :: temp_f(:), hp(:)
+    real(dp), intent(inout) :: rho(:)
+    integer :: i
+    do i = 1, min(size(temp_f), size(hp), size(rho))
+      rho(i) = density_a14(temp_f(i), hp(i))
+    end do
+  end subroutine density_actual
+
+  !> Section 4.3 step 5: pressure altitude (ft) from the temperature (deg F) at a node.
+  subroutine pressure_altitude(temp_f, hp)
+    real(dp), intent(in) :: temp_f(:)
+    real(dp), intent(inout) :: hp(:)
+    integer :: i
+    do i = 1, min(size(temp_f), size(hp))
+      hp(i) = pressure_altitude_step5(temp_f(i))
+    end do
+  end subroutine pressure_altitude
+end module fuelplan_api

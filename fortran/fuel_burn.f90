@@ -1,0 +1,120 @@
+!> The fuel-burn model of Section 2 and Appendix A: one function a form, each citing its
+!> equation. Inputs are the segment's end altitudes h1, h2 (ft), end true airspeeds v1, v2
+!> (knots; fps_per_kt converts them), time t (s), weight w (lb), mean density rho
+!> (slug/ft^3) and the drag multipliers r1, r2 (Figure 2-2/A-2). Burns are in pounds.
+module fp_fuel_burn
+  use fp_kinds, only: dp, G_FTS2
+  use fp_aircraft, only: ENGINE_TURBOJET, ENGINE_TURBOPROP, ENGINE_PISTON, IX_SW, IX_GU, &
+    IX_GD, IX_FDM, IX_WFIDLE, IX_A_TAKEOFF, NAC
+  implicit none
+  private
+
+  public :: drag_multiplier_r1, drag_multiplier_r2, thrust_fn, burn_turboprop, burn_piston, &
+    burn_turbojet, segment_burn, max_fuel_flow, idle_fuel_flow
+
+contains
+
+  !> Figure 2-2/A-2: R1, the parasite-drag multiplier, flap angle f (deg), gear up or down.
+  pure real(dp) function drag_multiplier_r1(f, gear_down, ac)
+    real(dp), intent(in) :: f
+    logical, intent(in) :: gear_down
+    real(dp), intent(in) :: ac(NAC)
+    if (gear_down) then
+      drag_multiplier_r1 = ((ac(IX_GD + 1) * f + ac(IX_GD + 2)) * f + ac(IX_GD + 3)) * f + ac(IX_GD + 4)
+    else
+      drag_multiplier_r1 = ((ac(IX_GU + 1) * f + ac(IX_GU + 2)) * f + ac(IX_GU + 3)) * f + 1.0_dp
+    end if
+  end function drag_multiplier_r1
+
+  !> Figure 2-2/A-2: R2, the induced-drag multiplier, flap angle f (deg).
+  pure real(dp) function drag_multiplier_r2(f, ac)
+    real(dp), intent(in) :: f
+    real(dp), intent(in) :: ac(NAC)
+    drag_multiplier_r2 = ((ac(IX_FDM + 1) * f + ac(IX_FDM + 2)) * f + ac(IX_FDM + 3)) * f + 1.0_dp
+  end function drag_multiplier_r2
+
+  !> F_n of Figures 2-1, A-1, A-3..A-7 (A-12, A-19): drag, then the kinetic- and
+  !> potential-energy terms. V_T is the segment's mean true airspeed (Section 2.1:
+  !> changes within an increment are linear). Figure A-7's "2 R2 K2^2 W" is read as
+  !> 2 R2 K2 W^2, as in Figure A-6 (FIDELITY F-04).
+  pure real(dp) function thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+    real(dp), intent(in) :: ac(NAC)
+    real(dp) :: vt, q
+    vt = 0.5_dp * (v1 + v2) * fps_per_kt
+    q = rho * ac(IX_SW) * vt**2
+    thrust_fn = r1 * ac(1) * q / 2.0_dp + 2.0_dp * r2 * ac(2) * w**2 / q &
+      + w / (G_FTS2 * t) * (v2 - v1) * fps_per_kt + w / (t * vt) * (h2 - h1)
+  end function thrust_fn
+
+  !> Figure 2-1/A-4/A-5 (A-20): B = K15 T V_T F_n + K16 T exp(K17 h), h the mean altitude.
+  pure real(dp) function burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+    real(dp), intent(in) :: ac(NAC)
+    real(dp) :: vt
+    vt = 0.5_dp * (v1 + v2) * fps_per_kt
+    burn_turboprop = ac(15) * t * vt * thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt) &
+      + ac(16) * t * exp(ac(17) * 0.5_dp * (h1 + h2))
+  end function burn_turboprop
+
+  !> Figure A-6/A-7 (A-28): the lean and rich fuel flows blended by
+  !> delta = exp(K15 (1/T) [|h2 - h1| + (h2 - h1)]), which is 1 unless climbing.
+  pure real(dp) function burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+    real(dp), intent(in) :: ac(NAC)
+    real(dp) :: vt, fn, delta
+    vt = 0.5_dp * (v1 + v2) * fps_per_kt
+    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    delta = exp(ac(15) / t * (abs(h2 - h1) + (h2 - h1)))
+    burn_piston = delta * t * (ac(16) * vt * fn + ac(17)) &
+      + t * (1.0_dp - delta) * (ac(18) * vt**2 * fn**2 + ac(19) * vt * fn + ac(20))
+  end function burn_piston
+
+  !> Figure A-1/A-3 (A-10, A-11): B = T V_T F_n / (V_T A) + T LAM1, with
+  !> A = K10 exp(K11 V_T) + K12 (h1^2 + h1 h2 + h2^2)/3 + K13 (h1 + h2)/2 + K14 (A-6, A-7)
+  !> and LAM1 = K8 F_n + K9 when F_n reaches K7, else 0.
+  pure real(dp) function burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+    real(dp), intent(in) :: ac(NAC)
+    real(dp) :: vt, fn, a, lam1
+    vt = 0.5_dp * (v1 + v2) * fps_per_kt
+    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    a = ac(10) * exp(ac(11) * vt) + ac(12) * (h1**2 + h1 * h2 + h2**2) / 3.0_dp &
+      + ac(13) * (h1 + h2) / 2.0_dp + ac(14)
+    lam1 = 0.0_dp
+    if (fn >= ac(7)) lam1 = ac(8) * fn + ac(9)
+    burn_turbojet = t * vt * fn / (vt * a) + t * lam1
+  end function burn_turbojet
+
+  !> The burn of one segment by the aircraft's engine form.
+  pure real(dp) function segment_burn(engine, h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+    real(dp), intent(in) :: ac(NAC)
+    select case (engine)
+    case (ENGINE_TURBOJET)
+      segment_burn = burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    case (ENGINE_PISTON)
+      segment_burn = burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    case default
+      segment_burn = burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    end select
+  end function segment_burn
+
+  !> Table 2-1's performance limit: maximum fuel flow A1 h^4 + A2 h^3 + A3 h^2 + A4 h + A5
+  !> (lb/s, h ft) of the takeoff, climb or cruise row of Tables B-1/B-3.
+  pure real(dp) function max_fuel_flow(h, phase, ac)
+    real(dp), intent(in) :: h
+    integer, intent(in) :: phase
+    real(dp), intent(in) :: ac(NAC)
+    integer :: i0
+    i0 = IX_A_TAKEOFF + 5 * (phase - 1)
+    max_fuel_flow = (((ac(i0 + 1) * h + ac(i0 + 2)) * h + ac(i0 + 3)) * h + ac(i0 + 4)) * h + ac(i0 + 5)
+  end function max_fuel_flow
+
+  !> Table 2-1's other limit: idle fuel flow WFIDLE (lb/s), the floor of every burn.
+  pure real(dp) function idle_fuel_flow(ac)
+    real(dp), intent(in) :: ac(NAC)
+    idle_fuel_flow = ac(IX_WFIDLE)
+  end function idle_fuel_flow
+end module fp_fuel_burn

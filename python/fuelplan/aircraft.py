@@ -1,0 +1,145 @@
+"""Aircraft constants of Appendix B, read from a TOML file (fixtures/aircraft/*.toml).
+
+A file names every constant under its printed name (Tables B-1, B-3): ``SW``, ``K1`` ...,
+``GU1``..``GU3``, ``GD1``..``GD4``, ``FDM1``..``FDM3``, ``WFIDLE``, ``L1``..``L4``, ``VNE``,
+``VS``, ``MTOW``, ``OEW`` under ``[constants]``, and the maximum fuel flow polynomial
+``A1``..``A5`` under ``[max_fuel_flow.takeoff]``, ``.climb`` and ``.cruise``. The core decides
+which constants an engine form needs; this module only reads and names them.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import _wrapped
+from ._data import data_path
+from .errors import AircraftError, check_status
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+__all__ = ["Aircraft", "load_aircraft", "ENGINES", "CONSTANT_NAMES", "available_aircraft"]
+
+_api = _wrapped.Fuelplan_Api
+
+#: Engine forms of Appendix A and the core's codes for them (fortran/aircraft.f90).
+ENGINES = {"turbojet": 1, "turboprop": 2, "piston": 3}
+_PHASES = ("TAKEOFF", "CLIMB", "CRUISE")
+
+
+def _layout() -> tuple[str, ...]:
+    """The names of the core's constants array, in its order, asked of the core."""
+    size = int(_api.aircraft_size())
+    names = []
+    for idx in range(1, size + 1):
+        name = _api.aircraft_constant_name(idx)
+        if isinstance(name, bytes):
+            name = name.decode()
+        names.append(name.strip())
+    return tuple(names)
+
+
+#: Name of each element of :attr:`Aircraft.ac`, as the core lays it out.
+CONSTANT_NAMES: tuple[str, ...] = _layout()
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """An aircraft of Appendix B: its engine form and constants.
+
+    Attributes
+    ----------
+    name : str
+        The aircraft's name, as its file gives it.
+    engine : str
+        ``"turboprop"``, ``"piston"`` (turbocharged piston) or ``"turbojet"``.
+    constants : dict
+        Every constant under its printed name; the polynomial rows as ``A1_TAKEOFF`` ...
+    source : str
+        Where the constants come from (the report's table).
+    ac : numpy.ndarray
+        The constants as the core's float64 array, in :data:`CONSTANT_NAMES` order.
+    """
+
+    name: str
+    engine: str
+    constants: dict[str, float]
+    source: str = ""
+    ac: np.ndarray = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.engine not in ENGINES:
+            raise AircraftError(
+                f"engine: unknown engine form {self.engine!r} (expected one of {sorted(ENGINES)})")
+        code = ENGINES[self.engine]
+        known = set(CONSTANT_NAMES)
+        unknown = sorted(set(self.constants) - known)
+        if unknown:
+            raise AircraftError(f"{unknown[0]}: unknown aircraft constant")
+        ac = np.zeros(len(CONSTANT_NAMES), dtype=np.float64)
+        for idx, name in enumerate(CONSTANT_NAMES, start=1):
+            if name in self.constants:
+                ac[idx - 1] = float(self.constants[name])
+            elif _api.aircraft_constant_required(code, idx):
+                raise AircraftError(f"{name}: missing aircraft constant for a {self.engine} aircraft")
+        status, message = _api.check_aircraft(code, ac)
+        check_status(status, message)
+        ac.setflags(write=False)
+        object.__setattr__(self, "ac", ac)
+
+    @property
+    def engine_code(self) -> int:
+        return ENGINES[self.engine]
+
+    def __getitem__(self, name: str) -> float:
+        return float(self.ac[CONSTANT_NAMES.index(name)])
+
+    @classmethod
+    def from_toml(cls, path: str | Path) -> "Aircraft":
+        """Read an aircraft file; a missing or unknown constant is an :class:`AircraftError`."""
+        path = Path(path)
+        try:
+            with path.open("rb") as fh:
+                doc = tomllib.load(fh)
+        except FileNotFoundError:
+            raise AircraftError(f"aircraft: no file {path}") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise AircraftError(f"aircraft: {path}: {exc}") from None
+        for key in ("name", "engine", "constants"):
+            if key not in doc:
+                raise AircraftError(f"{key}: missing in aircraft file {path}")
+        constants = dict(doc["constants"])
+        for phase, row in doc.get("max_fuel_flow", {}).items():
+            if phase.upper() not in _PHASES:
+                raise AircraftError(f"max_fuel_flow.{phase}: unknown phase in {path}")
+            for key, value in row.items():
+                constants[f"{key}_{phase.upper()}"] = value
+        for key, value in constants.items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise AircraftError(f"{key}: not a number in {path}")
+        return cls(name=str(doc["name"]), engine=str(doc["engine"]), constants=constants,
+                   source=str(doc.get("source", path)))
+
+
+def available_aircraft() -> list[str]:
+    """The aircraft shipped with fuelplan (fixtures/aircraft)."""
+    return sorted(p.stem for p in data_path("aircraft").glob("*.toml"))
+
+
+def load_aircraft(name_or_path: str | Path) -> Aircraft:
+    """An aircraft by shipped name (``"king_air_200"``, ``"cessna_421c"``) or file path."""
+    path = Path(name_or_path)
+    if path.suffix == ".toml" or path.exists():
+        return Aircraft.from_toml(path)
+    shipped = data_path("aircraft", f"{name_or_path}.toml")
+    if not shipped.exists():
+        raise AircraftError(
+            f"aircraft: unknown aircraft {str(name_or_path)!r} "
+            f"(shipped: {', '.join(available_aircraft())}; or give a path to a .toml file)")
+    return Aircraft.from_toml(shipped)
