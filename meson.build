@@ -29,6 +29,10 @@ core_sources = files(
   'fortran/aircraft.f90',
   'fortran/atmosphere.f90',
   'fortran/fuel_burn.f90',
+  'fortran/weather.f90',
+  'fortran/matrix.f90',
+  'fortran/dynamic_program.f90',
+  'fortran/flight.f90',
   'fortran/api.f90',
 )
 # Only the facade is seen by f90wrap.
@@ -73,6 +77,11 @@ py.install_sources(
   'python/fuelplan/aircraft.py',
   'python/fuelplan/fuel.py',
   'python/fuelplan/tables.py',
+  'python/fuelplan/flight.py',
+  'python/fuelplan/flightfile.py',
+  'python/fuelplan/report.py',
+  'python/fuelplan/apple2.py',
+  'python/fuelplan/replay.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

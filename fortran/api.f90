@@ -2,17 +2,24 @@
 !> arrays, a status code and a message out. Every size is checked here, since f2py does not.
 module fuelplan_api
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-  use fp_kinds, only: dp
-  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_AIRCRAFT, set_error
+  use fp_kinds, only: dp, W_UNREACHABLE
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_AIRCRAFT, FP_ERR_INFEASIBLE, &
+    set_error
   use fp_aircraft, only: NAC, constant_name, constant_required, engine_valid, IX_SW, IX_MTOW, &
     IX_OEW, IX_VNE, IX_VS, IX_WFIDLE, PHASE_TAKEOFF, PHASE_CRUISE
   use fp_atmosphere, only: isa_density, density_a14, pressure_altitude_step5
   use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow
+  use fp_dynamic_program, only: problem, i8, run_dynamic_program, optimum_path, path_burn, &
+    node_conditions
+  use fp_flight, only: build_problem
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_nan
   implicit none
   private
 
+  ! i8 is public so that the generated wrapper, which uses this module whole, sees the kind.
+  public :: i8
   public :: aircraft_size, aircraft_constant_name, aircraft_constant_required, check_aircraft, &
-    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude
+    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan
 
 contains
 
@@ -187,4 +194,121 @@ contains
       hp(i) = pressure_altitude_step5(temp_f(i))
     end do
   end subroutine pressure_altitude
+
+  !> Sections 3 to 5 in one call: check the flight, build the matrix (4.2), run the dynamic
+  !> program (4.3 steps 1-3), take the optimum path (step 4) and its pressure altitudes
+  !> (step 5), burn it forward from W(1,1,1) (E.1.3 item 11), and fly the updated path of
+  !> Section 5 (E.1.3 item 12): upd_h, upd_v, upd_w hold the user's density altitude, speed
+  !> and weight at a node, NaN where none is given (upd_w(1) is a new departure weight).
+  !> mode: 1 the 1982 program, 2 the report's text. Arrays are allocated by the caller:
+  !> alt_nodes(M), vel_nodes(N), dist_nodes(P), w/iop/iflag(M,N,P), path arrays (P), segment
+  !> arrays (P-1). mtow_exceeded is 1 when W(1,1,1) is above MTOW (E.1.3 item 9).
+  subroutine plan(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, &
+      alt_given, alt_nodes, vel_given, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, climb_gradient, two_percent, upd_h, upd_v, upd_w, &
+      dist_nodes, w, iop, iflag, ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, &
+      path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, &
+      mtow_exceeded, status, message)
+    integer, intent(in) :: engine, mode, alt_given, vel_given
+    real(dp), intent(in) :: ac(:)
+    real(dp), intent(in) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight
+    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(in) :: climb_gradient, two_percent
+    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
+    real(dp), intent(inout) :: dist_nodes(:)
+    real(dp), intent(inout) :: w(:, :, :)
+    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
+    integer, intent(inout) :: ipath(:), jpath(:)
+    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
+    integer(i8), intent(out) :: evals
+    integer, intent(out) :: n2pct, mtow_exceeded
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    type(problem) :: pb
+    integer :: m, n, p, k
+    real(dp) :: wset(size(dist_nodes))
+
+    evals = 0
+    n2pct = 0
+    mtow_exceeded = 0
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    m = size(alt_nodes)
+    n = size(vel_nodes)
+    p = size(dist_nodes)
+    if (any(shape(w) /= [m, n, p]) .or. any(shape(iop) /= [m, n, p]) .or. any(shape(iflag) /= [m, n, p])) then
+      call set_error(status, message, FP_ERR_SIZE, 'W, IOP, IFLAG: must be M x N x P'); return
+    end if
+    if (any([size(ipath), size(jpath), size(path_h), size(path_v), size(path_hp), size(path_weight), &
+             size(upd_h), size(upd_v), size(upd_w), size(upd_path_h), size(upd_path_v), size(upd_hp), &
+             size(upd_weight)] /= p) .or. p < 2) then
+      call set_error(status, message, FP_ERR_SIZE, 'path arrays: must have P elements'); return
+    end if
+    if (any([size(seg_burn), size(seg_time), size(upd_burn), size(upd_time)] /= p - 1)) then
+      call set_error(status, message, FP_ERR_SIZE, 'segment arrays: must have P - 1 elements'); return
+    end if
+    call build_problem(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, &
+      alt_given, alt_nodes, vel_given, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, climb_gradient, two_percent, dist_nodes, pb, status, message)
+    if (status /= FP_OK) return
+
+    call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct)
+    if (w(1, 1, 1) > W_UNREACHABLE) then
+      call set_error(status, message, FP_ERR_INFEASIBLE, &
+        'no path satisfies the constraints of Section 4.3 (maximum fuel flow, climb gradient, smoothness)')
+      return
+    end if
+    call optimum_path(pb, iop, ipath, jpath)
+    do k = 1, p
+      path_h(k) = pb%h(ipath(k), k)
+      path_v(k) = pb%v(jpath(k), k)
+    end do
+    call pressure_altitudes(pb, path_h, path_hp)
+    wset = -1.0_dp
+    call path_burn(pb, path_h, path_v, w(1, 1, 1), wset, seg_burn, path_weight, seg_time, status, message)
+    if (status /= FP_OK) return
+    if (w(1, 1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
+
+    ! Section 5: the updated path.
+    if (.not. (ieee_is_nan(upd_h(1)) .and. ieee_is_nan(upd_v(1)))) then
+      call set_error(status, message, FP_ERR_VALUE, &
+        'updates: only the weight can be changed at the departure point (Section 5, step 3)'); return
+    end if
+    upd_path_h = path_h
+    upd_path_v = path_v
+    do k = 1, p
+      if (.not. ieee_is_nan(upd_h(k))) upd_path_h(k) = upd_h(k)
+      if (.not. ieee_is_nan(upd_v(k))) upd_path_v(k) = upd_v(k)
+      wset(k) = -1.0_dp
+      if (.not. ieee_is_nan(upd_w(k))) wset(k) = upd_w(k)
+    end do
+    do k = 1, p
+      if (.not. (ieee_is_finite(upd_path_h(k)) .and. ieee_is_finite(upd_path_v(k)) .and. upd_path_v(k) > 0.0_dp)) then
+        write (message, '(a,i0,a)') 'updates: node ', k, ': altitude and velocity must be finite, velocity positive'
+        status = FP_ERR_VALUE; return
+      end if
+      if (.not. ieee_is_nan(upd_w(k)) .and. .not. (upd_w(k) > 0.0_dp .and. ieee_is_finite(upd_w(k)))) then
+        write (message, '(a,i0,a)') 'updates: node ', k, ': weight must be a positive finite number'
+        status = FP_ERR_VALUE; return
+      end if
+    end do
+    call pressure_altitudes(pb, upd_path_h, upd_hp)
+    call path_burn(pb, upd_path_h, upd_path_v, w(1, 1, 1), wset, upd_burn, upd_weight, upd_time, status, message)
+  end subroutine plan
+
+  !> Section 4.3 step 5 along a path of density altitudes.
+  pure subroutine pressure_altitudes(pb, h, hp)
+    type(problem), intent(in) :: pb
+    real(dp), intent(in) :: h(:)
+    real(dp), intent(out) :: hp(:)
+    integer :: k
+    real(dp) :: temp, rho, hwo, hwi
+    do k = 1, size(h)
+      call node_conditions(pb, k, h(k), temp, hp(k), rho, hwo, hwi)
+    end do
+  end subroutine pressure_altitudes
 end module fuelplan_api

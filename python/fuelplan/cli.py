@@ -1,8 +1,9 @@
-"""The command line: ``fuelplan tables`` for now."""
+"""The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``."""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 
@@ -20,11 +21,97 @@ def _cmd_tables(args) -> int:
     return 0
 
 
+def _cmd_replay(args) -> int:
+    from .replay import plan_json, replay
+
+    result, printout, comparison = replay(args.answers, mode=args.mode)
+    if args.json:
+        print(json.dumps(plan_json(result), indent=1))
+        return 0
+    print(printout, end="")
+    print()
+    print(comparison.format())
+    print("  core values of the segment burns (lb): "
+          + " ".join(f"{b:.4f}" for b in result.segment_burn))
+    print(f"  W(1,1,1) = {result.departure_weight:.4f} lb; fuel-burn evaluations: "
+          f"{result.burn_evaluations}; 2% rule kept the constant move in {result.two_percent_kept} states")
+    if args.answers == "as-run":
+        print("  (answers as run: waypoint 2 at 25000 ft -22.0 F and waypoint 4 at 35000 ft -62.0 F,"
+              " where Table D-1 echoes -22.50 and -62.90; see docs/fidelity.md F-20)")
+    return 0
+
+
+def _cmd_apple2(args) -> int:
+    from .apple2 import EndOfInput, run_session
+
+    try:
+        run_session(sys.stdin, sys.stdout, sys.stderr, aircraft=args.aircraft, mode=args.mode)
+    except EndOfInput as exc:
+        print(f"fuelplan apple2: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _cmd_plan(args) -> int:
+    from . import report
+    from .flight import plan
+    from .flightfile import flight_updates, load_flight
+    from .replay import plan_json
+
+    flight = load_flight(args.flight)
+    updates, departure_weight = flight_updates(flight)
+    if args.mode:
+        flight = dataclasses.replace(flight, mode=args.mode)
+    result = plan(flight, updates=updates, departure_weight=departure_weight)
+    if args.plot:
+        from .plots import plot_plan
+
+        plot_plan(result, args.plot)
+    if args.json:
+        print(json.dumps(plan_json(result), indent=1))
+    elif args.csv:
+        from .export import plan_csv
+
+        print(plan_csv(result), end="")
+    else:
+        print(report.full_report(result), end="")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuelplan",
         description="Fuel-efficient flight planning after NASA CR-3533 (1982).")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    p = sub.add_parser("replay", help="replay the Appendix D sample flight and compare it with Table D-1 (default)",
+                       description="Run the Apple II session of Appendix D from its answers, print the "
+                       "printout, then compare it line by line with the printed Table D-1.")
+    p.add_argument("--answers", choices=["as-run", "as-printed"], default="as-run",
+                   help="the sample's answers with the two temperatures the 1982 run used (as-run, "
+                   "default) or as Table D-1 echoes them (as-printed)")
+    p.add_argument("--mode", choices=["1982", "report"], default="1982",
+                   help="what the 1982 program did (default) or what the report's text says")
+    p.add_argument("--json", action="store_true", help="print the plan as JSON")
+    p.set_defaults(func=_cmd_replay)
+
+    p = sub.add_parser("apple2", help="the interactive session of the Apple II program (E.1.2)",
+                       description="Answer the prompts of Table D-1 from the keyboard or standard input; "
+                       "the printer's lines go to standard output, other prompts to standard error.")
+    p.add_argument("--aircraft", default="king_air_200",
+                   help="a shipped aircraft (king_air_200, cessna_421c) or an aircraft .toml file")
+    p.add_argument("--mode", choices=["1982", "report"], default="1982", help="planning mode")
+    p.set_defaults(func=_cmd_apple2)
+
+    p = sub.add_parser("plan", help="plan the flight of a flight file (TOML)",
+                       description="Plan a flight from a flight file and print the Table D-1-style report.")
+    p.add_argument("flight", help="the flight file, e.g. fixtures/flights/appendix_d.toml")
+    p.add_argument("--mode", choices=["1982", "report"], help="override the file's mode")
+    out = p.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="print the plan as JSON (the schema of replay --json)")
+    out.add_argument("--csv", action="store_true", help="print the path and segments as CSV")
+    p.add_argument("--plot", metavar="FILE", help="also draw the profile, speed and fuel map to FILE (.png or .svg)")
+    p.set_defaults(func=_cmd_plan)
+
     p = sub.add_parser("tables", help="reproduce the fuel-model accuracy checks, Tables B-2 and B-4",
                        description="Recompute the FB_CAL column of Tables B-2 (King Air 200) and "
                        "B-4 (Cessna 421C) through the core, beside the printed values.")
@@ -36,10 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 2
+    args = parser.parse_args(["replay"] if argv == [] or (argv is None and len(sys.argv) == 1) else argv)
     try:
         return args.func(args)
     except FuelplanError as exc:

@@ -1,0 +1,279 @@
+!> Sections 3.2, 3.3 and 4.2: a flight's inputs checked and turned into the problem the
+!> dynamic program solves (nodes, weather at every node, courses).
+module fp_flight
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+  use fp_kinds, only: dp
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
+    FP_ERR_WEATHER, set_error
+  use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
+  use fp_weather, only: NCOEF, fit_waypoint, interpolate_coefficients
+  use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
+  use fp_dynamic_program, only: problem, MODE_1982, MODE_REPORT, prepare_nodes
+  implicit none
+  private
+
+  !> IOP = OH*100 + OV holds velocity indices up to 99 (Appendix E.1.1).
+  integer, parameter, public :: MAX_VELOCITY_NODES = 99
+  integer, parameter, public :: MAX_ALTITUDE_NODES = 999
+  integer, parameter, public :: MAX_DISTANCE_NODES = 9999
+
+  public :: build_problem
+
+contains
+
+  !> Check the flight and build the problem. alt_nodes and vel_nodes are filled by Section
+  !> 4.2's spread when alt_given / vel_given is 0; dist_nodes always by 4.2's insertion.
+  subroutine build_problem(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, &
+      landing_weight, alt_given, alt_nodes, vel_given, vel_nodes, wp_dist, wp_heading, &
+      wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, climb_gradient, two_percent, &
+      dist_nodes, pb, status, message)
+    integer, intent(in) :: engine, mode, alt_given, vel_given
+    real(dp), intent(in) :: ac(NAC)
+    real(dp), intent(in) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight
+    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(in) :: climb_gradient, two_percent
+    real(dp), intent(inout) :: dist_nodes(:)
+    type(problem), intent(out) :: pb
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: m, n, p, nwp, nwx, k, w, first
+    real(dp), allocatable :: wpcoef(:, :)
+    integer, allocatable :: wp_before(:)
+    logical, allocatable :: is_wp(:)
+    character(len=32) :: val
+
+    status = FP_OK
+    message = ''
+    m = size(alt_nodes)
+    n = size(vel_nodes)
+    p = size(dist_nodes)
+    nwp = size(wp_dist)
+    nwx = size(wx_alt)
+
+    if (mode /= MODE_1982 .and. mode /= MODE_REPORT) then
+      call set_error(status, message, FP_ERR_VALUE, 'mode: must be "1982" or "report"'); return
+    end if
+    if (m < 2 .or. m > MAX_ALTITUDE_NODES) then
+      write (message, '(a,i0,a,i0)') 'nodes.altitude: ', m, ' altitude nodes; must be 2 to ', MAX_ALTITUDE_NODES
+      status = FP_ERR_COUNT; return
+    end if
+    if (n < 2 .or. n > MAX_VELOCITY_NODES) then
+      write (message, '(a,i0,a,i0,a)') 'nodes.velocity: ', n, ' velocity nodes; must be 2 to ', &
+        MAX_VELOCITY_NODES, ' (IOP = OH*100 + OV)'
+      status = FP_ERR_COUNT; return
+    end if
+    if (p < 2 .or. p > MAX_DISTANCE_NODES) then
+      write (message, '(a,i0,a,i0)') 'nodes.distance: ', p, ' distance nodes; must be 2 to ', MAX_DISTANCE_NODES
+      status = FP_ERR_COUNT; return
+    end if
+    if (nwp < 2) then
+      call set_error(status, message, FP_ERR_COUNT, 'waypoints: at least two (departure and arrival)'); return
+    end if
+    if (nwp > p) then
+      write (message, '(a,i0,a,i0,a)') 'waypoints: ', nwp, ' waypoints, more than the ', p, ' distance nodes'
+      status = FP_ERR_COUNT; return
+    end if
+    if (size(wp_heading) /= nwp .or. size(wp_variation) /= nwp .or. size(wx_count) /= nwp) then
+      call set_error(status, message, FP_ERR_SIZE, 'waypoints: arrays of different sizes'); return
+    end if
+    if (size(wx_dir) /= nwx .or. size(wx_speed) /= nwx .or. size(wx_temp) /= nwx) then
+      call set_error(status, message, FP_ERR_SIZE, 'weather: arrays of different sizes'); return
+    end if
+    if (any(wx_count < 1)) then
+      k = findloc(wx_count < 1, .true., dim=1)
+      write (message, '(a,i0,a)') 'waypoints[', k - 1, '].weather: a waypoint has no weather'
+      status = FP_ERR_WEATHER; return
+    end if
+    if (sum(wx_count) /= nwx) then
+      call set_error(status, message, FP_ERR_SIZE, 'weather: counts do not add up to the rows'); return
+    end if
+
+    call finite('service_ceiling', ceiling); if (status /= FP_OK) return
+    call finite('departure.altitude', dep_alt); if (status /= FP_OK) return
+    call finite('departure.velocity', dep_vel); if (status /= FP_OK) return
+    call finite('arrival.altitude', arr_alt); if (status /= FP_OK) return
+    call finite('arrival.velocity', arr_vel); if (status /= FP_OK) return
+    call finite('landing_weight', landing_weight); if (status /= FP_OK) return
+    call finite('climb_gradient', climb_gradient); if (status /= FP_OK) return
+    call finite('two_percent', two_percent); if (status /= FP_OK) return
+    do k = 1, nwp
+      call finite_at('waypoints', k, 'distance', wp_dist(k)); if (status /= FP_OK) return
+      call finite_at('waypoints', k, 'heading', wp_heading(k)); if (status /= FP_OK) return
+      call finite_at('waypoints', k, 'variation', wp_variation(k)); if (status /= FP_OK) return
+    end do
+    do k = 1, nwx
+      call finite_at('weather', k, 'altitude', wx_alt(k)); if (status /= FP_OK) return
+      call finite_at('weather', k, 'wind_direction', wx_dir(k)); if (status /= FP_OK) return
+      call finite_at('weather', k, 'wind_speed', wx_speed(k)); if (status /= FP_OK) return
+      call finite_at('weather', k, 'temperature', wx_temp(k)); if (status /= FP_OK) return
+      if (wx_speed(k) < 0.0_dp) then
+        write (message, '(a,i0,a)') 'weather[', k - 1, '].wind_speed: negative'
+        status = FP_ERR_VALUE; return
+      end if
+      if (wx_temp(k) <= -459.67_dp) then
+        write (message, '(a,i0,a)') 'weather[', k - 1, '].temperature: below absolute zero'
+        status = FP_ERR_VALUE; return
+      end if
+    end do
+
+    if (ceiling <= 0.0_dp) then
+      call set_error(status, message, FP_ERR_VALUE, 'service_ceiling: must be positive'); return
+    end if
+    if (dep_alt > ceiling) then
+      write (val, '(f0.1)') dep_alt
+      call set_error(status, message, FP_ERR_VALUE, 'departure.altitude: '//trim(val)//' ft above the service ceiling'); return
+    end if
+    if (arr_alt > ceiling) then
+      write (val, '(f0.1)') arr_alt
+      call set_error(status, message, FP_ERR_VALUE, 'arrival.altitude: '//trim(val)//' ft above the service ceiling'); return
+    end if
+    call speed_ok('departure.velocity', dep_vel); if (status /= FP_OK) return
+    call speed_ok('arrival.velocity', arr_vel); if (status /= FP_OK) return
+    if (.not. (landing_weight > ac(IX_OEW))) then
+      write (val, '(f0.1)') ac(IX_OEW)
+      call set_error(status, message, FP_ERR_VALUE, 'landing_weight: must be above the operating empty weight OEW = ' &
+        //trim(val)//' lb'); return
+    end if
+    if (.not. (climb_gradient > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'climb_gradient: must be positive'); return
+    end if
+    if (two_percent < 0.0_dp) then
+      call set_error(status, message, FP_ERR_VALUE, 'two_percent: must not be negative'); return
+    end if
+    if (wp_dist(1) /= 0.0_dp) then
+      call set_error(status, message, FP_ERR_VALUE, 'waypoints[0].distance: the first waypoint is the departure, at 0 nmi')
+      return
+    end if
+    if (.not. strictly_increasing(wp_dist)) then
+      call set_error(status, message, FP_ERR_ORDER, 'waypoints.distance: distances must be strictly increasing')
+      return
+    end if
+
+    ! Section 4.2: altitude and velocity nodes, given or spread.
+    if (alt_given /= 0) then
+      do k = 1, m
+        call finite_at('nodes.altitude', k, '', alt_nodes(k)); if (status /= FP_OK) return
+      end do
+      if (.not. strictly_increasing(alt_nodes)) then
+        call set_error(status, message, FP_ERR_ORDER, 'nodes.altitude: nodes must be strictly increasing'); return
+      end if
+      if (alt_nodes(m) > ceiling) then
+        call set_error(status, message, FP_ERR_VALUE, 'nodes.altitude: a node above the service ceiling'); return
+      end if
+    else
+      if (.not. (ceiling > min(dep_alt, arr_alt))) then
+        call set_error(status, message, FP_ERR_VALUE, 'service_ceiling: must be above the lower of departure and arrival'); return
+      end if
+      call spread_nodes(min(dep_alt, arr_alt), ceiling, alt_nodes)
+    end if
+    if (vel_given /= 0) then
+      do k = 1, n
+        call finite_at('nodes.velocity', k, '', vel_nodes(k)); if (status /= FP_OK) return
+      end do
+      if (.not. strictly_increasing(vel_nodes)) then
+        call set_error(status, message, FP_ERR_ORDER, 'nodes.velocity: nodes must be strictly increasing'); return
+      end if
+      do k = 1, n
+        call speed_ok('nodes.velocity', vel_nodes(k)); if (status /= FP_OK) return
+      end do
+    else
+      if (.not. (ac(IX_VNE) > min(dep_vel, arr_vel))) then
+        call set_error(status, message, FP_ERR_VALUE, 'departure.velocity: not below VNE'); return
+      end if
+      call spread_nodes(min(dep_vel, arr_vel), ac(IX_VNE), vel_nodes)
+    end if
+
+    ! Section 4.2: distance nodes, and Section 3.3: the weather at each.
+    allocate (wp_before(p), is_wp(p), wpcoef(NCOEF, nwp))
+    call insert_distance_nodes(wp_dist, dist_nodes, wp_before, is_wp)
+    first = 1
+    do w = 1, nwp
+      call fit_waypoint(wp_variation(w), wx_alt(first:first + wx_count(w) - 1), &
+        wx_dir(first:first + wx_count(w) - 1), wx_speed(first:first + wx_count(w) - 1), &
+        wx_temp(first:first + wx_count(w) - 1), wpcoef(:, w), status, message)
+      if (status /= FP_OK) return
+      first = first + wx_count(w)
+    end do
+
+    pb%engine = engine
+    pb%mode = mode
+    pb%ac = ac
+    pb%m = m
+    pb%n = n
+    pb%p = p
+    pb%climb_gradient = climb_gradient
+    pb%two_percent = two_percent
+    allocate (pb%h(m, p), pb%v(n, p), pb%d(p), pb%coef(NCOEF, p), pb%course_out(p), pb%course_in(p))
+    pb%d = dist_nodes
+    do k = 1, p
+      pb%h(:, k) = alt_nodes
+      pb%v(:, k) = vel_nodes
+      w = wp_before(k)
+      if (is_wp(k)) then
+        pb%coef(:, k) = wpcoef(:, w)
+      else
+        pb%coef(:, k) = interpolate_coefficients(wpcoef(:, w), wpcoef(:, w + 1), wp_dist(w), &
+          wp_dist(w + 1), dist_nodes(k))
+      end if
+    end do
+    ! The departure and arrival nodes (1,1,1) and (1,1,P) are the given points (Figure 4-2).
+    pb%h(1, 1) = dep_alt
+    pb%v(1, 1) = dep_vel
+    pb%h(1, p) = arr_alt
+    pb%v(1, p) = arr_vel
+
+    if (mode == MODE_1982) then
+      ! FIDELITY F-11: the 1982 run took the north wind (course 0) at every node but the
+      ! arrival, which took the last waypoint's heading.
+      pb%course_out = 0.0_dp
+      pb%course_out(p) = wp_heading(nwp)
+      pb%course_in = pb%course_out
+    else
+      ! Section 4.2: a node takes its waypoint's heading, an inserted node that of D_q; a
+      ! segment flies the course of the node it leaves.
+      do k = 1, p
+        pb%course_out(k) = wp_heading(wp_before(k))
+      end do
+      pb%course_in(1) = pb%course_out(1)
+      pb%course_in(2:p) = pb%course_out(1:p - 1)
+    end if
+    call prepare_nodes(pb)
+
+  contains
+
+    subroutine finite(field, x)
+      character(len=*), intent(in) :: field
+      real(dp), intent(in) :: x
+      if (.not. ieee_is_finite(x)) call set_error(status, message, FP_ERR_VALUE, field//': not a finite number')
+    end subroutine finite
+
+    subroutine finite_at(list, idx, field, x)
+      character(len=*), intent(in) :: list, field
+      integer, intent(in) :: idx
+      real(dp), intent(in) :: x
+      if (.not. ieee_is_finite(x)) then
+        if (len(field) > 0) then
+          write (message, '(a,a,i0,a,a,a)') list, '[', idx - 1, '].', field, ': not a finite number'
+        else
+          write (message, '(a,a,i0,a)') list, '[', idx - 1, ']: not a finite number'
+        end if
+        status = FP_ERR_VALUE
+      end if
+    end subroutine finite_at
+
+    subroutine speed_ok(field, x)
+      character(len=*), intent(in) :: field
+      real(dp), intent(in) :: x
+      character(len=32) :: s
+      write (s, '(f0.1)') x
+      if (x > ac(IX_VNE)) then
+        call set_error(status, message, FP_ERR_VALUE, field//': '//trim(s)//' kt above VNE')
+      else if (x < ac(IX_VS)) then
+        call set_error(status, message, FP_ERR_VALUE, field//': '//trim(s)//' kt below the stall speed VS')
+      end if
+    end subroutine speed_ok
+  end subroutine build_problem
+end module fp_flight

@@ -1,0 +1,306 @@
+"""A flight (everything the Apple II program asks for, E.1.2) and its plan (E.1.3).
+
+:func:`plan` hands the flight to the Fortran core, which builds the matrix (Section 4.2),
+runs the dynamic program (4.3), and burns the optimum path forward (E.1.3 item 11) and,
+when updates are given, the updated path (Section 5, item 12). Python only prepares,
+validates the shape of the inputs and presents the results.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence, Union
+
+import numpy as np
+
+from . import _wrapped
+from .aircraft import Aircraft, load_aircraft
+from .errors import FlightInputError, check_status
+
+__all__ = ["Weather", "Waypoint", "Flight", "Update", "Plan", "UpdatedPath", "plan", "MODES"]
+
+_api = _wrapped.Fuelplan_Api
+
+#: The two modes (docs/fidelity.md): what the 1982 program did, and what the report says.
+MODES = {"1982": 1, "report": 2}
+
+
+def _number(field_name: str, value, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise FlightInputError(f"{field_name}: {value!r} is not a number")
+    value = float(value)
+    if not math.isfinite(value):
+        raise FlightInputError(f"{field_name}: {value!r} is not a finite number")
+    if positive and value <= 0.0:
+        raise FlightInputError(f"{field_name}: {value!r} must be positive")
+    return value
+
+
+@dataclass(frozen=True)
+class Weather:
+    """Weather at one density altitude of a waypoint (Section 3.2)."""
+
+    altitude: float        #: density altitude, ft
+    wind_direction: float  #: true direction the wind blows from, degrees
+    wind_speed: float      #: knots
+    temperature: float     #: degrees Fahrenheit
+
+    def __post_init__(self):
+        for name in ("altitude", "wind_direction", "wind_speed", "temperature"):
+            object.__setattr__(self, name, _number(name, getattr(self, name)))
+        if self.wind_speed < 0:
+            raise FlightInputError(f"wind_speed: {self.wind_speed!r} must not be negative")
+
+
+@dataclass(frozen=True)
+class Waypoint:
+    """A waypoint of the route (Section 3.2): distance from departure, course, variation."""
+
+    distance: float   #: nmi from the departure point
+    heading: float    #: course heading, degrees
+    variation: float  #: magnetic variation, degrees
+    weather: tuple[Weather, ...] = ()
+
+    def __post_init__(self):
+        for name in ("distance", "heading", "variation"):
+            object.__setattr__(self, name, _number(name, getattr(self, name)))
+        if self.distance < 0:
+            raise FlightInputError(f"distance: {self.distance!r} nmi must not be negative")
+        weather = tuple(w if isinstance(w, Weather) else Weather(**w) for w in self.weather)
+        if not weather:
+            raise FlightInputError("weather: a waypoint needs weather at one altitude at least")
+        object.__setattr__(self, "weather", weather)
+
+
+NodeSpec = Union[int, Sequence[float]]
+
+
+@dataclass(frozen=True)
+class Flight:
+    """Everything the Apple II program asks for (E.1.2), plus the mode.
+
+    ``altitude_nodes`` and ``velocity_nodes`` are a count (nodes spread by Section 4.2) or a
+    strictly increasing list; ``distance_nodes`` is the count P. Altitudes are density
+    altitudes (ft), velocities true airspeeds (kt), weights pounds.
+    """
+
+    title: str
+    aircraft: Aircraft
+    service_ceiling: float
+    departure_altitude: float
+    departure_velocity: float
+    arrival_altitude: float
+    arrival_velocity: float
+    landing_weight: float
+    altitude_nodes: NodeSpec
+    velocity_nodes: NodeSpec
+    distance_nodes: int
+    waypoints: tuple[Waypoint, ...]
+    mode: str = "1982"
+    climb_gradient: float = 0.10  #: step 2a(4), rise over run
+    two_percent: float = 0.02     #: step 2d
+
+    def __post_init__(self):
+        if isinstance(self.aircraft, str):
+            object.__setattr__(self, "aircraft", load_aircraft(self.aircraft))
+        if not isinstance(self.aircraft, Aircraft):
+            raise FlightInputError(f"aircraft: {self.aircraft!r} is not an aircraft")
+        if self.mode not in MODES:
+            raise FlightInputError(f"mode: {self.mode!r} is not one of {sorted(MODES)}")
+        if len(self.title) > 25:
+            raise FlightInputError("title: 25 characters or less (E.1.2 item 1)")
+        for name in ("service_ceiling", "departure_altitude", "departure_velocity",
+                     "arrival_altitude", "arrival_velocity", "landing_weight",
+                     "climb_gradient", "two_percent"):
+            object.__setattr__(self, name, _number(name, getattr(self, name)))
+        for name in ("altitude_nodes", "velocity_nodes"):
+            spec = getattr(self, name)
+            if isinstance(spec, (int, np.integer)) and not isinstance(spec, bool):
+                object.__setattr__(self, name, int(spec))
+            else:
+                try:
+                    values = tuple(_number(f"{name}[{i}]", x) for i, x in enumerate(spec))
+                except TypeError:
+                    raise FlightInputError(f"{name}: {spec!r} is neither a count nor a list") from None
+                object.__setattr__(self, name, values)
+        if isinstance(self.distance_nodes, bool) or not isinstance(self.distance_nodes, (int, np.integer)):
+            raise FlightInputError(f"distance_nodes: {self.distance_nodes!r} is not a count")
+        waypoints = tuple(w if isinstance(w, Waypoint) else Waypoint(**w) for w in self.waypoints)
+        object.__setattr__(self, "waypoints", waypoints)
+
+    @property
+    def m(self) -> int:
+        s = self.altitude_nodes
+        return s if isinstance(s, int) else len(s)
+
+    @property
+    def n(self) -> int:
+        s = self.velocity_nodes
+        return s if isinstance(s, int) else len(s)
+
+
+@dataclass(frozen=True)
+class Update:
+    """A Section 5 update at distance node ``node`` (numbered from 1 as the report does):
+    a new weight (lb), density altitude (ft) and/or velocity (kt); None leaves it as planned."""
+
+    node: int
+    weight: float | None = None
+    altitude: float | None = None
+    velocity: float | None = None
+
+
+@dataclass(frozen=True)
+class UpdatedPath:
+    """E.1.3 item 12: the fuel burn along the updated path."""
+
+    updates: tuple[Update, ...]
+    departure_weight: float
+    density_altitude: np.ndarray
+    pressure_altitude: np.ndarray
+    tas: np.ndarray
+    segment_burn: np.ndarray
+    segment_time: np.ndarray
+    weight: np.ndarray
+
+    @property
+    def arrival_weight(self) -> float:
+        return float(self.weight[-1])
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The result of :func:`plan`. Node indices are numbered from 1, as the report does."""
+
+    flight: Flight
+    altitude_nodes: np.ndarray   #: H_i, density altitude ft
+    velocity_nodes: np.ndarray   #: V_j, kt
+    distance_nodes: np.ndarray   #: D_k, nmi
+    W: np.ndarray                #: W(i,j,k), lb; above 90,000 where unreachable
+    IOP: np.ndarray              #: OH*100 + OV
+    IFLAG: np.ndarray            #: ALT*10 + VEL
+    altitude_index: np.ndarray   #: OH along the optimum path, from 1
+    velocity_index: np.ndarray   #: OV along the optimum path, from 1
+    density_altitude: np.ndarray
+    pressure_altitude: np.ndarray
+    tas: np.ndarray
+    segment_burn: np.ndarray     #: E.1.3 item 11, forward from W(1,1,1)
+    segment_time: np.ndarray     #: s
+    weight: np.ndarray           #: forward weight at each node
+    burn_evaluations: int
+    two_percent_kept: int        #: states where the 2% rule kept the constant move
+    mtow_exceeded: bool          #: E.1.3 item 9
+    updated: UpdatedPath | None = None
+
+    @property
+    def departure_weight(self) -> float:
+        """W(1,1,1), lb."""
+        return float(self.W[0, 0, 0])
+
+    @property
+    def arrival_weight(self) -> float:
+        """W(1,1,P), the landing gross weight, lb."""
+        return float(self.W[0, 0, -1])
+
+    @property
+    def iop_path(self) -> np.ndarray:
+        """IOP along the optimum path, nodes 1..P-1."""
+        k = np.arange(len(self.distance_nodes) - 1)
+        return self.IOP[self.altitude_index[:-1] - 1, self.velocity_index[:-1] - 1, k]
+
+    @property
+    def iflag_path(self) -> np.ndarray:
+        k = np.arange(len(self.distance_nodes) - 1)
+        return self.IFLAG[self.altitude_index[:-1] - 1, self.velocity_index[:-1] - 1, k]
+
+    @property
+    def fuel_to_destination(self) -> np.ndarray:
+        """W(i,j,k) less the landing weight (lb); NaN where the node cannot be reached."""
+        fuel = self.W - self.arrival_weight
+        return np.where(self.W > 90000.0, np.nan, fuel)
+
+    def update(self, updates: Sequence[Update] = (), departure_weight: float | None = None) -> UpdatedPath:
+        """Section 5: recompute the burn along the path with the given updates."""
+        return plan(self.flight, updates=updates, departure_weight=departure_weight).updated
+
+    def to_dataframe(self):
+        """The path as a pandas DataFrame (pandas must be installed)."""
+        import pandas as pd
+
+        return pd.DataFrame({
+            "distance": self.distance_nodes, "altitude_node": self.altitude_index,
+            "velocity_node": self.velocity_index, "density_altitude": self.density_altitude,
+            "pressure_altitude": self.pressure_altitude, "tas": self.tas,
+            "weight": self.weight,
+            "burn_to_next": np.append(self.segment_burn, np.nan),
+        })
+
+
+def _update_arrays(p: int, updates: Sequence[Update], departure_weight: float | None):
+    h = np.full(p, np.nan)
+    v = np.full(p, np.nan)
+    w = np.full(p, np.nan)
+    if departure_weight is not None:
+        w[0] = _number("departure_weight", departure_weight, positive=True)
+    last = 1
+    for u in updates:
+        if not isinstance(u, Update):
+            u = Update(**u)
+        if isinstance(u.node, bool) or not isinstance(u.node, (int, np.integer)) or not 1 <= u.node <= p:
+            raise FlightInputError(f"updates.node: {u.node!r} is not a distance node 1..{p}")
+        if u.node <= last:
+            raise FlightInputError(
+                f"updates.node: {u.node} must be greater than the previous node updated ({last}) (E.1.2)")
+        last = u.node
+        if u.weight is not None:
+            w[u.node - 1] = _number("updates.weight", u.weight, positive=True)
+        if u.altitude is not None:
+            h[u.node - 1] = _number("updates.altitude", u.altitude)
+        if u.velocity is not None:
+            v[u.node - 1] = _number("updates.velocity", u.velocity, positive=True)
+    return h, v, w
+
+
+def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float | None = None) -> Plan:
+    """Plan ``flight``: the optimum path of Section 4 and, with updates, Section 5's path."""
+    m, n, p = flight.m, flight.n, int(flight.distance_nodes)
+    if m < 2 or n < 2 or p < 2:
+        raise FlightInputError(f"nodes: counts must be at least 2 (got {m}, {n}, {p})")
+    f64 = np.float64
+    alt_given = not isinstance(flight.altitude_nodes, int)
+    vel_given = not isinstance(flight.velocity_nodes, int)
+    alt = np.array(flight.altitude_nodes if alt_given else np.zeros(m), dtype=f64)
+    vel = np.array(flight.velocity_nodes if vel_given else np.zeros(n), dtype=f64)
+    wps = flight.waypoints
+    wx = [w for wp in wps for w in wp.weather]
+    dist = np.zeros(p, dtype=f64)
+    W = np.zeros((m, n, p), dtype=f64, order="F")
+    IOP = np.zeros((m, n, p), dtype=np.int32, order="F")
+    IFLAG = np.zeros((m, n, p), dtype=np.int32, order="F")
+    ipath = np.zeros(p, dtype=np.int32)
+    jpath = np.zeros(p, dtype=np.int32)
+    path = [np.zeros(p, dtype=f64) for _ in range(4)]  # h, v, hp, weight
+    seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]  # burn, time
+    upd = [np.zeros(p, dtype=f64) for _ in range(4)]
+    upd_seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]
+    uh, uv, uw = _update_arrays(p, updates, departure_weight)
+    evals, n2pct, mtow, status, message = _api.plan(
+        flight.aircraft.engine_code, flight.aircraft.ac, MODES[flight.mode], flight.service_ceiling,
+        flight.departure_altitude, flight.departure_velocity, flight.arrival_altitude,
+        flight.arrival_velocity, flight.landing_weight, int(alt_given), alt, int(vel_given), vel,
+        np.array([w.distance for w in wps], dtype=f64), np.array([w.heading for w in wps], dtype=f64),
+        np.array([w.variation for w in wps], dtype=f64),
+        np.array([len(w.weather) for w in wps], dtype=np.int32),
+        np.array([x.altitude for x in wx], dtype=f64), np.array([x.wind_direction for x in wx], dtype=f64),
+        np.array([x.wind_speed for x in wx], dtype=f64), np.array([x.temperature for x in wx], dtype=f64),
+        flight.climb_gradient, flight.two_percent, uh, uv, uw,
+        dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
+        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3])
+    check_status(status, message)
+    updated = None
+    if updates or departure_weight is not None:
+        updated = UpdatedPath(tuple(u if isinstance(u, Update) else Update(**u) for u in updates),
+                              float(upd[3][0]), upd[0], upd[2], upd[1], upd_seg[0], upd_seg[1], upd[3])
+    return Plan(flight, alt, vel, dist, W, IOP, IFLAG, ipath, jpath, path[0], path[2], path[1],
+                seg[0], seg[1], path[3], int(evals), int(n2pct), bool(mtow), updated)
