@@ -82,6 +82,8 @@ py.install_sources(
   'python/fuelplan/report.py',
   'python/fuelplan/apple2.py',
   'python/fuelplan/replay.py',
+  'python/fuelplan/export.py',
+  'python/fuelplan/plots.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

@@ -165,35 +165,61 @@ contains
   end subroutine fuel_flow_limit
 
   !> Standard-atmosphere density (slug/ft^3) at density altitudes h (ft), sea-level rho0.
-  subroutine density_isa(h, rho0, rho)
+  subroutine density_isa(h, rho0, rho, status, message)
     real(dp), intent(in) :: h(:)
     real(dp), intent(in) :: rho0
     real(dp), intent(inout) :: rho(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
     integer :: i
-    do i = 1, min(size(h), size(rho))
+    call same_size(size(h), size(rho), status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(h)
       rho(i) = isa_density(h(i), rho0)
     end do
   end subroutine density_isa
 
   !> A-14/A-15: density (slug/ft^3) from temperature temp_f (deg F) at flight level hp (ft).
-  subroutine density_actual(temp_f, hp, rho)
+  subroutine density_actual(temp_f, hp, rho, status, message)
     real(dp), intent(in) :: temp_f(:), hp(:)
     real(dp), intent(inout) :: rho(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
     integer :: i
-    do i = 1, min(size(temp_f), size(hp), size(rho))
+    call same_size(size(temp_f), size(rho), status, message)
+    if (status == FP_OK) call same_size(size(hp), size(rho), status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(rho)
+      if (.not. (temp_f(i) > -459.67_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'temperature: not above absolute zero')
+        return
+      end if
       rho(i) = density_a14(temp_f(i), hp(i))
     end do
   end subroutine density_actual
 
   !> Section 4.3 step 5: pressure altitude (ft) from the temperature (deg F) at a node.
-  subroutine pressure_altitude(temp_f, hp)
+  subroutine pressure_altitude(temp_f, hp, status, message)
     real(dp), intent(in) :: temp_f(:)
     real(dp), intent(inout) :: hp(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
     integer :: i
-    do i = 1, min(size(temp_f), size(hp))
+    call same_size(size(temp_f), size(hp), status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(hp)
       hp(i) = pressure_altitude_step5(temp_f(i))
     end do
   end subroutine pressure_altitude
+
+  pure subroutine same_size(n_in, n_out, status, message)
+    integer, intent(in) :: n_in, n_out
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (n_in /= n_out) call set_error(status, message, FP_ERR_SIZE, 'arrays: input and output sizes differ')
+  end subroutine same_size
 
   !> Sections 3 to 5 in one call: check the flight, build the matrix (4.2), run the dynamic
   !> program (4.3 steps 1-3), take the optimum path (step 4) and its pressure altitudes

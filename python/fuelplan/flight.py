@@ -243,7 +243,7 @@ def _update_arrays(p: int, updates: Sequence[Update], departure_weight: float | 
     w = np.full(p, np.nan)
     if departure_weight is not None:
         w[0] = _number("departure_weight", departure_weight, positive=True)
-    last = 1
+    last = 0
     for u in updates:
         if not isinstance(u, Update):
             u = Update(**u)

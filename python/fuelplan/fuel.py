@@ -97,7 +97,7 @@ def isa_density(h, rho0: float = RHO0_ISA):
     """Standard-atmosphere density (slug/ft^3) at density altitude h (ft)."""
     shape, (a_h,) = _arrays(h)
     rho = np.zeros(a_h.size, dtype=np.float64)
-    _api.density_isa(a_h, float(rho0), rho)
+    check_status(*_api.density_isa(a_h, float(rho0), rho))
     return _result(rho, shape)
 
 
@@ -105,7 +105,7 @@ def density_from_temperature(temperature_f, hp):
     """A-14/A-15: density (slug/ft^3) from temperature (deg F) at flight level hp (ft)."""
     shape, (a_t, a_hp) = _arrays(temperature_f, hp)
     rho = np.zeros(a_t.size, dtype=np.float64)
-    _api.density_actual(a_t, a_hp, rho)
+    check_status(*_api.density_actual(a_t, a_hp, rho))
     return _result(rho, shape)
 
 
@@ -113,5 +113,5 @@ def pressure_altitude(temperature_f):
     """Section 4.3 step 5: pressure altitude (ft) = (Temp_H - 59) / (-.003566)."""
     shape, (a_t,) = _arrays(temperature_f)
     hp = np.zeros(a_t.size, dtype=np.float64)
-    _api.pressure_altitude(a_t, hp)
+    check_status(*_api.pressure_altitude(a_t, hp))
     return _result(hp, shape)

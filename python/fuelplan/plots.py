@@ -1,0 +1,90 @@
+"""Pictures of a plan (matplotlib, the optional extra ``fuelplan[plot]``).
+
+Three panels: the vertical profile (pressure altitude against distance over the node grid,
+waypoints marked), true airspeed against distance, and the fuel to destination from every
+altitude node at every distance node (the best over the velocity nodes of W(i,j,k) - W(1,1,P)),
+drawn as the excess over the best altitude at that distance.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .errors import FlightInputError
+from .flight import Plan
+
+__all__ = ["plot_plan", "fuel_map"]
+
+
+def fuel_map(plan: Plan) -> np.ndarray:
+    """Fuel to destination (lb), M x P: the best over the velocity nodes at each altitude
+    node and distance node; NaN where no velocity reaches the destination."""
+    fuel = plan.fuel_to_destination
+    with np.errstate(all="ignore"):
+        best = np.nanmin(np.where(np.isnan(fuel), np.inf, fuel), axis=1)
+    best[~np.isfinite(best)] = np.nan
+    # Stage 1 holds the departure (1,1,1) only (Section 4.3 step 3).
+    best[1:, 0] = np.nan
+    return best
+
+
+def plot_plan(plan: Plan, path: str | Path) -> Path:
+    """Draw the three panels to ``path`` (.png or .svg); returns the path."""
+    path = Path(path)
+    if path.suffix.lower() not in (".png", ".svg"):
+        raise FlightInputError(f"plot: {path.name}: the file must end in .png or .svg")
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:  # pragma: no cover
+        raise FlightInputError("plot: matplotlib is not installed (pip install fuelplan[plot])") from None
+
+    d = plan.distance_nodes
+    waypoints = [w.distance for w in plan.flight.waypoints]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True, constrained_layout=True)
+    ax = axes[0]
+    grid_d, grid_h = np.meshgrid(d, plan.altitude_nodes)
+    ax.scatter(grid_d, grid_h, s=8, color="0.8", label="nodes (density altitude)", zorder=1)
+    ax.plot(d, plan.pressure_altitude, "o-", color="C0", label="optimum path (pressure altitude)", zorder=3)
+    ax.plot(d, plan.density_altitude, ".--", color="C0", alpha=0.5, label="optimum path (density altitude)")
+    if plan.updated is not None:
+        ax.plot(d, plan.updated.pressure_altitude, "s:", color="C3", label="updated path")
+    for x in waypoints:
+        ax.axvline(x, color="0.6", lw=0.8, ls=":")
+    ax.set_ylabel("altitude (ft)")
+    ax.set_title(f"{plan.flight.title}: departure weight {plan.departure_weight:.1f} lb, "
+                 f"burn {plan.departure_weight - plan.arrival_weight:.1f} lb ({plan.flight.mode} mode)")
+    ax.legend(fontsize=8, loc="lower center")
+
+    ax = axes[1]
+    for v in plan.velocity_nodes:
+        ax.axhline(v, color="0.9", lw=0.8)
+    ax.plot(d, plan.tas, "o-", color="C1", label="optimum path")
+    if plan.updated is not None:
+        ax.plot(d, plan.updated.tas, "s:", color="C3", label="updated path")
+    for x in waypoints:
+        ax.axvline(x, color="0.6", lw=0.8, ls=":")
+    ax.set_ylabel("true airspeed (kt)")
+    ax.legend(fontsize=8)
+
+    ax = axes[2]
+    fuel = fuel_map(plan)
+    # What each altitude costs: fuel to destination above the best altitude at that distance.
+    with np.errstate(all="ignore"):
+        excess = fuel - np.nanmin(fuel, axis=0, keepdims=True)
+    edges_d = np.concatenate([[d[0]], (d[1:] + d[:-1]) / 2, [d[-1]]])
+    h = plan.altitude_nodes
+    edges_h = np.concatenate([[h[0] - (h[1] - h[0]) / 2], (h[1:] + h[:-1]) / 2, [h[-1] + (h[-1] - h[-2]) / 2]])
+    mesh = ax.pcolormesh(edges_d, edges_h, np.ma.masked_invalid(excess), cmap="magma_r", shading="flat")
+    fig.colorbar(mesh, ax=ax, label="fuel to destination above the best altitude (lb)")
+    ax.plot(d, plan.density_altitude, "c.-", lw=1, label="optimum path")
+    ax.set_ylabel("density altitude node (ft)")
+    ax.set_xlabel("distance from departure (nmi)")
+    ax.legend(fontsize=8, loc="lower center")
+    fig.savefig(path)
+    plt.close(fig)
+    return path
