@@ -10,7 +10,7 @@ module fuelplan_api
   use fp_atmosphere, only: isa_density, density_a14, pressure_altitude_step5
   use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow
   use fp_dynamic_program, only: problem, i8, run_dynamic_program, optimum_path, path_burn, &
-    node_conditions
+    node_conditions, infeasibility_message, NCUT
   use fp_flight, only: build_problem
   use, intrinsic :: ieee_arithmetic, only: ieee_is_nan
   implicit none
@@ -257,6 +257,7 @@ contains
     type(problem) :: pb
     integer :: m, n, p, k
     real(dp) :: wset(size(dist_nodes))
+    integer, allocatable :: cuts(:, :)
 
     evals = 0
     n2pct = 0
@@ -282,10 +283,11 @@ contains
       wx_alt, wx_dir, wx_speed, wx_temp, climb_gradient, two_percent, dist_nodes, pb, status, message)
     if (status /= FP_OK) return
 
-    call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct)
+    allocate (cuts(NCUT, p))
+    call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, cuts)
     if (w(1, 1, 1) > W_UNREACHABLE) then
-      call set_error(status, message, FP_ERR_INFEASIBLE, &
-        'no path satisfies the constraints of Section 4.3 (maximum fuel flow, climb gradient, smoothness)')
+      status = FP_ERR_INFEASIBLE
+      call infeasibility_message(pb, w, cuts, message)
       return
     end if
     call optimum_path(pb, iop, ipath, jpath)

@@ -3,7 +3,7 @@
 !> packed flag array IFLAG = ALT*10 + VEL. One routine a step of Section 4.3.
 module fp_dynamic_program
   use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, B_FORBIDDEN, W_UNREACHABLE
-  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, set_error
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE
   use fp_atmosphere, only: density_a14, pressure_altitude_step5
   use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow
@@ -14,6 +14,15 @@ module fp_dynamic_program
   integer, parameter, public :: i8 = selected_int_kind(18)
   integer, parameter, public :: MODE_1982 = 1    !< what the 1982 program evidently did
   integer, parameter, public :: MODE_REPORT = 2  !< what the report's text says
+
+  !> Why a move was forbidden (step 2a), counted per stage for the infeasibility message.
+  integer, parameter, public :: CUT_UNREACHABLE = 1   !< 2a(5): W(m,n,k) > 90,000
+  integer, parameter, public :: CUT_DESCENT = 2       !< 2a(2): descent prior to ascent
+  integer, parameter, public :: CUT_DECELERATION = 3  !< 2a(3): deceleration prior to acceleration
+  integer, parameter, public :: CUT_GRADIENT = 4      !< 2a(4): climb gradient
+  integer, parameter, public :: CUT_GROUND_SPEED = 5  !< headwind not below the true airspeed
+  integer, parameter, public :: CUT_MAX_FLOW = 6      !< 2a(1): maximum fuel flow
+  integer, parameter, public :: NCUT = 6
 
   !> Everything a segment's burn needs, fixed before the dynamic program starts.
   type, public :: problem
@@ -33,7 +42,7 @@ module fp_dynamic_program
     real(dp) :: two_percent = 0.02_dp      !< step 2d
   end type problem
 
-  public :: node_conditions, prepare_nodes, move_burn, initial_segment, generic_segment, &
+  public :: infeasibility_message, node_conditions, prepare_nodes, move_burn, initial_segment, generic_segment, &
     optimum_path, path_burn, run_dynamic_program, pack_iop, pack_iflag
 
 contains
@@ -63,19 +72,44 @@ contains
     hw_in = headwind(pb%coef(:, k), pb%course_in(k), h)
   end subroutine node_conditions
 
-  !> Per-node quantities, once, before the dynamic program.
-  pure subroutine prepare_nodes(pb)
+  !> Per-node quantities, once, before the dynamic program. A fitted temperature line can
+  !> extrapolate to no air at all: that is an error naming the node.
+  pure subroutine prepare_nodes(pb, status, message)
     type(problem), intent(inout) :: pb
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
     integer :: i, k
     real(dp) :: temp, hp
+    status = FP_OK
+    message = ''
     if (allocated(pb%rho)) deallocate (pb%rho, pb%hw_out, pb%hw_in)
     allocate (pb%rho(pb%m, pb%p), pb%hw_out(pb%m, pb%p), pb%hw_in(pb%m, pb%p))
     do k = 1, pb%p
       do i = 1, pb%m
         call node_conditions(pb, k, pb%h(i, k), temp, hp, pb%rho(i, k), pb%hw_out(i, k), pb%hw_in(i, k))
+        call check_air(pb, k, pb%h(i, k), temp, pb%rho(i, k), status, message)
+        if (status /= FP_OK) return
       end do
     end do
   end subroutine prepare_nodes
+
+  !> The air at a node must exist: temperature above absolute zero, density positive.
+  pure subroutine check_air(pb, k, h, temp, rho, status, message)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h, temp, rho
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: ios
+    status = FP_OK
+    message = ''
+    if (.not. (temp > -459.67_dp .and. rho > 0.0_dp .and. rho < 1.0_dp)) then
+      write (message, '(a,i0,7a)', iostat=ios) 'weather: the fitted temperature at distance node ', k, &
+        ' (', real_text(pb%d(k)), ' nmi) is ', real_text(temp), ' F at ', real_text(h), &
+        ' ft, which leaves no air (check the waypoints'' weather)'
+      status = FP_ERR_WEATHER
+    end if
+  end subroutine check_air
 
   !> The burn B (lb) and time T (s) of the segment from (h1, v1) at node k-1 to (h2, v2) at
   !> node k at weight w, given the two nodes' densities and headwinds. Ground speed is the mean
@@ -113,25 +147,34 @@ contains
 
   !> Step 1: from every (i,j,P-1) to the arrival (1,1,P): burn at the landing weight, no less
   !> than idle; OH = OV = 1, ALT = VEL = 1.
-  pure subroutine initial_segment(pb, w, iop, iflag, evals)
+  pure subroutine initial_segment(pb, w, iop, iflag, evals, cuts)
     type(problem), intent(in) :: pb
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
     integer(i8), intent(inout) :: evals
+    integer, intent(inout) :: cuts(NCUT)
     integer :: i, j, p
     real(dp) :: b, t
     logical :: ok
     p = pb%p
-    do j = 1, pb%n
-      do i = 1, pb%m
+    ! With P = 2 the stage P-1 is the departure: only (1,1,1) (step 3).
+    do j = 1, merge(1, pb%n, p == 2)
+      do i = 1, merge(1, pb%m, p == 2)
         b = B_FORBIDDEN
         if (climb_allowed(pb, p, pb%h(i, p - 1), pb%h(1, p))) then
           call move_burn(pb, p, pb%h(i, p - 1), pb%v(j, p - 1), pb%rho(i, p - 1), pb%hw_out(i, p - 1), &
             pb%h(1, p), pb%v(1, p), pb%rho(1, p), pb%hw_in(1, p), w(1, 1, p), b, t, ok)
           if (ok) then
             evals = evals + 1
-            if (over_max_flow(pb, pb%h(i, p - 1), pb%h(1, p), b, t)) b = B_FORBIDDEN
+            if (over_max_flow(pb, pb%h(i, p - 1), pb%h(1, p), b, t)) then
+              b = B_FORBIDDEN
+              cuts(CUT_MAX_FLOW) = cuts(CUT_MAX_FLOW) + 1
+            end if
+          else
+            cuts(CUT_GROUND_SPEED) = cuts(CUT_GROUND_SPEED) + 1
           end if
+        else
+          cuts(CUT_GRADIENT) = cuts(CUT_GRADIENT) + 1
         end if
         w(i, j, p - 1) = b + w(1, 1, p)
         iop(i, j, p - 1) = pack_iop(1, 1)
@@ -152,13 +195,14 @@ contains
   !> Step 2 for the stage from k-1 to k: for each (i,j,k-1), every (m,n,k) under the
   !> constraints of 2a, the best by 2d with the 2% rule, the flags by 2e. At k-1 = 1 only
   !> (1,1,1) (step 3). n2pct counts the states where the 2% rule kept the constant move.
-  pure subroutine generic_segment(pb, k, w, iop, iflag, evals, n2pct)
+  pure subroutine generic_segment(pb, k, w, iop, iflag, evals, n2pct, cuts)
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
     integer(i8), intent(inout) :: evals
     integer, intent(inout) :: n2pct
+    integer, intent(inout) :: cuts(NCUT)
     integer :: i, j, m, n, mlast, nlast, mb, nb, alt, vel, fl
     real(dp) :: b, t, best, bbest, bconst, cand, h1, v1
     logical :: ok, const_ok
@@ -184,19 +228,24 @@ contains
             b = B_FORBIDDEN
             fl = iflag(m, n, k)
             if (w(m, n, k) > W_UNREACHABLE) then                        ! 2a(5)
-              continue
+              cuts(CUT_UNREACHABLE) = cuts(CUT_UNREACHABLE) + 1
             else if (h1 > pb%h(m, k) .and. fl / 10 == 0) then           ! 2a(2), F-16
-              continue
+              cuts(CUT_DESCENT) = cuts(CUT_DESCENT) + 1
             else if (v1 > pb%v(n, k) .and. mod(fl, 10) == 0) then       ! 2a(3), F-16
-              continue
+              cuts(CUT_DECELERATION) = cuts(CUT_DECELERATION) + 1
             else if (.not. climb_allowed(pb, k, h1, pb%h(m, k))) then   ! 2a(4)
-              continue
+              cuts(CUT_GRADIENT) = cuts(CUT_GRADIENT) + 1
             else
               call move_burn(pb, k, h1, v1, pb%rho(i, k - 1), pb%hw_out(i, k - 1), &
                 pb%h(m, k), pb%v(n, k), pb%rho(m, k), pb%hw_in(m, k), w(m, n, k), b, t, ok)
               if (ok) then
                 evals = evals + 1
-                if (over_max_flow(pb, h1, pb%h(m, k), b, t)) b = B_FORBIDDEN ! 2a(1)
+                if (over_max_flow(pb, h1, pb%h(m, k), b, t)) then       ! 2a(1)
+                  b = B_FORBIDDEN
+                  cuts(CUT_MAX_FLOW) = cuts(CUT_MAX_FLOW) + 1
+                end if
+              else
+                cuts(CUT_GROUND_SPEED) = cuts(CUT_GROUND_SPEED) + 1
               end if
             end if
             cand = b + w(m, n, k)                                       ! 2d
@@ -235,26 +284,55 @@ contains
   end subroutine generic_segment
 
   !> Steps 1 to 3: backward from the arrival weight W(1,1,P) to W(1,1,1).
-  pure subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct)
+  !> cuts(:,k) counts the moves forbidden from stage k, by reason.
+  pure subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, cuts)
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: landing_weight
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
     integer(i8), intent(out) :: evals
     integer, intent(out) :: n2pct
+    integer, intent(out) :: cuts(:, :)
     integer :: k
     evals = 0
     n2pct = 0
+    cuts = 0
     w = B_FORBIDDEN
     iop = 0
     iflag = 0
     w(1, 1, pb%p) = landing_weight
     iflag(1, 1, pb%p) = pack_iflag(1, 1)
-    call initial_segment(pb, w, iop, iflag, evals)
+    call initial_segment(pb, w, iop, iflag, evals, cuts(:, pb%p - 1))
     do k = pb%p - 1, 2, -1
-      call generic_segment(pb, k, w, iop, iflag, evals, n2pct)
+      call generic_segment(pb, k, w, iop, iflag, evals, n2pct, cuts(:, k - 1))
     end do
   end subroutine run_dynamic_program
+
+  !> Which constraints cut the last paths: at the distance node nearest the arrival from
+  !> which no node can reach the arrival, the moves forbidden by each reason.
+  pure subroutine infeasibility_message(pb, w, cuts, message)
+    type(problem), intent(in) :: pb
+    real(dp), intent(in) :: w(:, :, :)
+    integer, intent(in) :: cuts(:, :)
+    character(len=*), intent(out) :: message
+    character(len=*), parameter :: names(NCUT) = [character(len=40) :: &
+      'successor unreachable', 'descent before ascent', 'deceleration before acceleration', &
+      'climb gradient', 'no ground speed (headwind)', 'maximum fuel flow']
+    character(len=64) :: part
+    integer :: k, c, ios
+    do k = pb%p - 1, 1, -1
+      if (k == 1) exit
+      if (all(w(:, :, k) > W_UNREACHABLE)) exit
+    end do
+    write (message, '(a,i0,a,a,a)', iostat=ios) 'no path satisfies the constraints of Section 4.3: from distance node ', &
+      k, ' (', real_text(pb%d(k)), ' nmi) every move was cut:'
+    do c = 1, NCUT
+      if (cuts(c, k) > 0) then
+        write (part, '(1x,a,1x,i0,a)', iostat=ios) trim(names(c)), cuts(c, k), ';'
+        message = trim(message)//trim(part)
+      end if
+    end do
+  end subroutine infeasibility_message
 
   !> Step 4: the optimum path from the path flags, (i_k, j_k) for k = 1..P.
   pure subroutine optimum_path(pb, iop, ipath, jpath)
@@ -290,7 +368,11 @@ contains
     if (wset(1) > 0.0_dp) weight(1) = wset(1)
     do k = 2, pb%p
       call node_conditions(pb, k - 1, hpath(k - 1), temp, hp, rho1, hwo1, hwi1)
+      call check_air(pb, k - 1, hpath(k - 1), temp, rho1, status, message)
+      if (status /= FP_OK) return
       call node_conditions(pb, k, hpath(k), temp, hp, rho2, hwo2, hwi2)
+      call check_air(pb, k, hpath(k), temp, rho2, status, message)
+      if (status /= FP_OK) return
       call move_burn(pb, k, hpath(k - 1), vpath(k - 1), rho1, hwo1, hpath(k), vpath(k), rho2, hwi2, &
         weight(k - 1), burn(k - 1), time(k - 1), ok)
       if (.not. ok) then

@@ -4,7 +4,7 @@ module fp_flight
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
-    FP_ERR_WEATHER, set_error
+    FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
   use fp_weather, only: NCOEF, fit_waypoint, interpolate_coefficients
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
@@ -43,7 +43,6 @@ contains
     real(dp), allocatable :: wpcoef(:, :)
     integer, allocatable :: wp_before(:)
     logical, allocatable :: is_wp(:)
-    character(len=32) :: val
 
     status = FP_OK
     message = ''
@@ -123,19 +122,18 @@ contains
       call set_error(status, message, FP_ERR_VALUE, 'service_ceiling: must be positive'); return
     end if
     if (dep_alt > ceiling) then
-      write (val, '(f0.1)') dep_alt
-      call set_error(status, message, FP_ERR_VALUE, 'departure.altitude: '//trim(val)//' ft above the service ceiling'); return
+      call set_error(status, message, FP_ERR_VALUE, 'departure.altitude: '//real_text(dep_alt)// &
+        ' ft above the service ceiling '//real_text(ceiling)//' ft'); return
     end if
     if (arr_alt > ceiling) then
-      write (val, '(f0.1)') arr_alt
-      call set_error(status, message, FP_ERR_VALUE, 'arrival.altitude: '//trim(val)//' ft above the service ceiling'); return
+      call set_error(status, message, FP_ERR_VALUE, 'arrival.altitude: '//real_text(arr_alt)// &
+        ' ft above the service ceiling '//real_text(ceiling)//' ft'); return
     end if
     call speed_ok('departure.velocity', dep_vel); if (status /= FP_OK) return
     call speed_ok('arrival.velocity', arr_vel); if (status /= FP_OK) return
     if (.not. (landing_weight > ac(IX_OEW))) then
-      write (val, '(f0.1)') ac(IX_OEW)
-      call set_error(status, message, FP_ERR_VALUE, 'landing_weight: must be above the operating empty weight OEW = ' &
-        //trim(val)//' lb'); return
+      call set_error(status, message, FP_ERR_VALUE, 'landing_weight: '//real_text(landing_weight)// &
+        ' lb must be above the operating empty weight OEW = '//real_text(ac(IX_OEW))//' lb'); return
     end if
     if (.not. (climb_gradient > 0.0_dp)) then
       call set_error(status, message, FP_ERR_VALUE, 'climb_gradient: must be positive'); return
@@ -240,7 +238,7 @@ contains
       pb%course_in(1) = pb%course_out(1)
       pb%course_in(2:p) = pb%course_out(1:p - 1)
     end if
-    call prepare_nodes(pb)
+    call prepare_nodes(pb, status, message)
 
   contains
 
@@ -254,11 +252,12 @@ contains
       character(len=*), intent(in) :: list, field
       integer, intent(in) :: idx
       real(dp), intent(in) :: x
+      integer :: ios
       if (.not. ieee_is_finite(x)) then
         if (len(field) > 0) then
-          write (message, '(a,a,i0,a,a,a)') list, '[', idx - 1, '].', field, ': not a finite number'
+          write (message, '(a,a,i0,a,a,a)', iostat=ios) list, '[', idx - 1, '].', field, ': not a finite number'
         else
-          write (message, '(a,a,i0,a)') list, '[', idx - 1, ']: not a finite number'
+          write (message, '(a,a,i0,a)', iostat=ios) list, '[', idx - 1, ']: not a finite number'
         end if
         status = FP_ERR_VALUE
       end if
@@ -267,12 +266,12 @@ contains
     subroutine speed_ok(field, x)
       character(len=*), intent(in) :: field
       real(dp), intent(in) :: x
-      character(len=32) :: s
-      write (s, '(f0.1)') x
       if (x > ac(IX_VNE)) then
-        call set_error(status, message, FP_ERR_VALUE, field//': '//trim(s)//' kt above VNE')
+        call set_error(status, message, FP_ERR_VALUE, field//': '//real_text(x)//' kt above VNE = '// &
+          real_text(ac(IX_VNE))//' kt')
       else if (x < ac(IX_VS)) then
-        call set_error(status, message, FP_ERR_VALUE, field//': '//trim(s)//' kt below the stall speed VS')
+        call set_error(status, message, FP_ERR_VALUE, field//': '//real_text(x)//' kt below the stall speed VS = '// &
+          real_text(ac(IX_VS))//' kt')
       end if
     end subroutine speed_ok
   end subroutine build_problem

@@ -15,7 +15,7 @@ module fp_status
   integer, parameter, public :: FP_ERR_WEATHER = 6       !< a waypoint has no weather, or bad weather
   integer, parameter, public :: FP_ERR_INFEASIBLE = 7    !< no path satisfies the constraints
 
-  public :: set_error
+  public :: set_error, real_text
 
 contains
 
@@ -28,4 +28,26 @@ contains
     status = code
     message = text
   end subroutine set_error
+
+  !> A real as short text for a message: fixed point when it fits, else exponent form, so
+  !> that no value (huge, NaN, infinite) can overflow a message.
+  pure function real_text(x) result(text)
+    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+    real(kind(1.0d0)), intent(in) :: x
+    character(len=:), allocatable :: text
+    character(len=32) :: buf
+    integer :: ios
+    if (ieee_is_finite(x) .and. abs(x) < 1.0d9) then
+      write (buf, '(f0.1)', iostat=ios) x
+      if (buf(1:1) == '.') buf = '0'//buf
+      if (buf(1:2) == '-.') buf = '-0'//buf(2:)
+    else if (ieee_is_finite(x)) then
+      write (buf, '(es12.4)', iostat=ios) x
+    else if (x /= x) then
+      buf = 'NaN'
+    else
+      buf = merge('Infinity ', '-Infinity', x > 0)
+    end if
+    text = trim(adjustl(buf))
+  end function real_text
 end module fp_status

@@ -1,0 +1,138 @@
+"""Bad input: every check comes back as an exception naming the field, never a crash."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import fuelplan
+from fuelplan import FlightInputError, InfeasibleFlightError
+from fuelplan.flight import Flight, Waypoint, Weather, plan
+from fuelplan.flightfile import load_flight
+
+from conftest import FIXTURES
+
+
+@pytest.fixture(scope="module")
+def sample():
+    return load_flight(FIXTURES / "flights" / "appendix_d.toml")
+
+
+def _wp(sample, k, **change):
+    wps = list(sample.waypoints)
+    wps[k] = dataclasses.replace(wps[k], **change)
+    return dataclasses.replace(sample, waypoints=tuple(wps))
+
+
+@pytest.mark.parametrize("change, field", [
+    (dict(landing_weight=7755.0), "landing_weight"),          # not above OEW
+    (dict(landing_weight=math.nan), "landing_weight"),
+    (dict(service_ceiling=math.inf), "service_ceiling"),
+    (dict(departure_altitude=34000.0), "departure.altitude"),  # above the ceiling
+    (dict(arrival_altitude=40000.0), "arrival.altitude"),
+    (dict(departure_velocity=300.0), "departure.velocity"),    # above VNE 289
+    (dict(arrival_velocity=60.0), "arrival.velocity"),         # below VS 75
+    (dict(velocity_nodes=[135.0, 155.0, 150.0]), "nodes.velocity"),  # not increasing
+    (dict(velocity_nodes=[135.0, 155.0, 300.0]), "nodes.velocity"),  # above VNE
+    (dict(altitude_nodes=[5000.0, 5000.0, 9000.0]), "nodes.altitude"),
+    (dict(altitude_nodes=[5000.0, 40000.0]), "nodes.altitude"),  # above the ceiling
+    (dict(altitude_nodes=1), "nodes"),                          # count below 2
+    (dict(velocity_nodes=100), "nodes.velocity"),               # above the core's 99
+    (dict(distance_nodes=4), "waypoints"),                      # more waypoints than nodes
+    (dict(distance_nodes=1), "nodes"),
+    (dict(mode="1983"), "mode"),
+    (dict(climb_gradient=0.0), "climb_gradient"),
+    (dict(two_percent=-0.01), "two_percent"),
+])
+def test_flight_errors_name_the_field(sample, change, field):
+    with pytest.raises(FlightInputError, match=field.replace(".", r"\.")):
+        plan(dataclasses.replace(sample, **change))
+
+
+def test_distances_not_increasing(sample):
+    with pytest.raises(FlightInputError, match="strictly increasing"):
+        plan(_wp(sample, 2, distance=40.0))
+
+
+def test_first_waypoint_is_the_departure(sample):
+    with pytest.raises(FlightInputError, match=r"waypoints\[0\]\.distance"):
+        plan(_wp(sample, 0, distance=5.0))
+
+
+def test_negative_distance(sample):
+    with pytest.raises(FlightInputError, match="distance"):
+        _wp(sample, 1, distance=-3.0)
+
+
+def test_nan_heading_and_infinite_temperature(sample):
+    with pytest.raises(FlightInputError, match="heading"):
+        _wp(sample, 1, heading=math.nan)
+    with pytest.raises(FlightInputError, match="temperature"):
+        Weather(10000.0, 90.0, 10.0, math.inf)
+
+
+def test_waypoint_without_weather():
+    with pytest.raises(FlightInputError, match="weather"):
+        Waypoint(0.0, 90.0, 0.0, ())
+
+
+def test_unknown_aircraft(sample):
+    with pytest.raises(fuelplan.AircraftError, match="unknown aircraft"):
+        dataclasses.replace(sample, aircraft="learjet")
+
+
+def test_infeasible_flight_names_the_constraint(sample):
+    with pytest.raises(InfeasibleFlightError, match="climb gradient"):
+        plan(dataclasses.replace(sample, climb_gradient=0.001, arrival_altitude=30000.0))
+
+
+def test_headwind_above_airspeed_is_infeasible(sample):
+    gale = (Weather(0.0, 0.0, 400.0, 40.0), Weather(30000.0, 0.0, 400.0, -40.0))
+    wps = tuple(dataclasses.replace(w, weather=gale) for w in sample.waypoints)
+    with pytest.raises(InfeasibleFlightError, match="ground speed"):
+        plan(dataclasses.replace(sample, waypoints=wps))
+
+
+def test_infeasible_is_not_an_input_error():
+    assert not issubclass(InfeasibleFlightError, ValueError)
+    assert issubclass(FlightInputError, ValueError)
+
+
+# ---- the seam: a wrong-sized array is an error, not an overrun ------------------------------
+
+def test_core_checks_array_sizes(king_air):
+    from fuelplan import _wrapped
+
+    api = _wrapped.Fuelplan_Api
+    burn = np.zeros(2)
+    one = np.ones(3)
+    status, message = api.fuel_burn(2, king_air.ac, one, one, one * 200, one * 200, one * 60,
+                                    one * 1e4, one * 2e-3, 0.0, 0, 1.7, burn)
+    assert status != 0 and b"sizes" in message if isinstance(message, bytes) else "sizes" in message
+    status, message = api.check_aircraft(2, king_air.ac[:-1])
+    assert status != 0
+    status, _ = api.density_isa(np.ones(4), 0.0023769, np.zeros(3))
+    assert status != 0
+
+
+def test_plan_checks_matrix_shapes(sample):
+    # The Python front allocates correctly; call the core directly with a short W.
+    from fuelplan import _wrapped
+    from fuelplan.flight import MODES
+
+    api = _wrapped.Fuelplan_Api
+    f64 = np.float64
+    m = n = p = 3
+    z = lambda *s: np.zeros(s, dtype=f64, order="F")
+    zi = lambda *s: np.zeros(s, dtype=np.int32, order="F")
+    wp = [np.array([0.0, 100.0]), np.array([90.0, 90.0]), np.array([0.0, 0.0])]
+    wx = [np.array([10000.0, 10000.0]), np.zeros(2), np.zeros(2), np.array([20.0, 20.0])]
+    nan = np.full(p, np.nan)
+    out = api.plan(2, sample.aircraft.ac, MODES["1982"], 20000.0, 5000.0, 150.0, 5000.0, 150.0,
+                   11000.0, 0, z(m), 0, z(n), *wp, np.array([1, 1], dtype=np.int32), *wx, 0.1, 0.02,
+                   nan, nan, nan, z(p), z(m, n, p - 1), zi(m, n, p), zi(m, n, p), zi(p), zi(p),
+                   z(p), z(p), z(p), z(p - 1), z(p - 1), z(p), z(p), z(p), z(p), z(p - 1), z(p - 1), z(p))
+    status, message = out[-2], out[-1]
+    assert status != 0
+    assert "M x N x P" in (message.decode() if isinstance(message, bytes) else message)
