@@ -90,14 +90,16 @@ contains
   !> Section 2.2 / Appendix A: the fuel burn (lb) of each segment i, from its end altitudes
   !> h1, h2 (ft), end true airspeeds v1, v2 (kt), time t (s), weight w (lb) and mean density
   !> rho (slug/ft^3), in the configuration flap (deg) and gear_down (0 or 1).
+  !> The kinetic-energy term takes its own knot and g, ke_fps_per_kt and ke_g (FIDELITY F-28;
+  !> pass fps_per_kt and 32.174 for Figure 2-1 as printed).
   subroutine fuel_burn(engine, ac, h1, h2, v1, v2, t, w, rho, flap, gear_down, fps_per_kt, &
-                       burn, status, message)
+                       ke_fps_per_kt, ke_g, burn, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:)
     real(dp), intent(in) :: h1(:), h2(:), v1(:), v2(:), t(:), w(:), rho(:)
     real(dp), intent(in) :: flap
     integer, intent(in) :: gear_down
-    real(dp), intent(in) :: fps_per_kt
+    real(dp), intent(in) :: fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(inout) :: burn(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
@@ -114,8 +116,8 @@ contains
       call set_error(status, message, FP_ERR_VALUE, 'flap: must be a finite angle >= 0 deg')
       return
     end if
-    if (.not. (fps_per_kt > 0.0_dp)) then
-      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt: must be positive')
+    if (.not. (fps_per_kt > 0.0_dp .and. ke_fps_per_kt > 0.0_dp .and. ke_g > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt, ke_fps_per_kt, ke_g: must be positive')
       return
     end if
     do i = 1, n
@@ -135,7 +137,8 @@ contains
     r1 = drag_multiplier_r1(flap, gear_down /= 0, ac)
     r2 = drag_multiplier_r2(flap, ac)
     do i = 1, n
-      burn(i) = segment_burn(engine, h1(i), h2(i), v1(i), v2(i), t(i), w(i), rho(i), r1, r2, ac, fps_per_kt)
+      burn(i) = segment_burn(engine, h1(i), h2(i), v1(i), v2(i), t(i), w(i), rho(i), r1, r2, ac, fps_per_kt, &
+        ke_fps_per_kt, ke_g)
     end do
   end subroutine fuel_burn
 

@@ -2,7 +2,7 @@
 !> (Appendix E.1.1): node weights W(i,j,k), the packed path array IOP = OH*100 + OV and the
 !> packed flag array IFLAG = ALT*10 + VEL. One routine a step of Section 4.3.
 module fp_dynamic_program
-  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, B_FORBIDDEN, W_UNREACHABLE
+  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE
   use fp_atmosphere, only: density_a14, pressure_altitude_step5
@@ -38,6 +38,8 @@ module fp_dynamic_program
     real(dp), allocatable :: rho(:, :)     !< rho(i,k): density at node (i,k), slug/ft^3
     real(dp), allocatable :: hw_out(:, :)  !< headwind (kt) at node (i,k) on the segment leaving it
     real(dp), allocatable :: hw_in(:, :)   !< headwind (kt) at node (i,k) on the segment arriving
+    real(dp) :: ke_fps_per_kt = FPS_PER_KT !< the knot of the kinetic-energy term (F-28)
+    real(dp) :: ke_g = G_FTS2              !< the g of the kinetic-energy term (F-28)
     real(dp) :: climb_gradient = 0.10_dp   !< step 2a(4)
     real(dp) :: two_percent = 0.02_dp      !< step 2d
   end type problem
@@ -132,7 +134,7 @@ contains
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
     t = sqrt(dist**2 + (h2 - h1)**2) / (gs * FPS_PER_KT)
     b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
-      pb%ac, FPS_PER_KT)
+      pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g)
     b = max(b, idle_fuel_flow(pb%ac) * t)
   end subroutine move_burn
 

@@ -2,7 +2,7 @@
 !> dynamic program solves (nodes, weather at every node, courses).
 module fp_flight
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-  use fp_kinds, only: dp
+  use fp_kinds, only: dp, KE_FPS_PER_KT_1982, KE_G_1982
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
     FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
@@ -224,6 +224,9 @@ contains
     pb%v(1, p) = arr_vel
 
     if (mode == MODE_1982) then
+      ! FIDELITY F-28: the 1982 program's kinetic-energy term used its own rounded constants.
+      pb%ke_fps_per_kt = KE_FPS_PER_KT_1982
+      pb%ke_g = KE_G_1982
       ! FIDELITY F-11: the 1982 run took the north wind (course 0) at every node but the
       ! arrival, which took the last waypoint's heading.
       pb%course_out = 0.0_dp

@@ -3,7 +3,7 @@
 !> (knots; fps_per_kt converts them), time t (s), weight w (lb), mean density rho
 !> (slug/ft^3) and the drag multipliers r1, r2 (Figure 2-2/A-2). Burns are in pounds.
 module fp_fuel_burn
-  use fp_kinds, only: dp, G_FTS2
+  use fp_kinds, only: dp
   use fp_aircraft, only: ENGINE_TURBOJET, ENGINE_TURBOPROP, ENGINE_PISTON, IX_SW, IX_GU, &
     IX_GD, IX_FDM, IX_WFIDLE, IX_A_TAKEOFF, NAC
   implicit none
@@ -36,35 +36,39 @@ contains
   !> F_n of Figures 2-1, A-1, A-3..A-7 (A-12, A-19): drag, then the kinetic- and
   !> potential-energy terms. V_T is the segment's mean true airspeed (Section 2.1:
   !> changes within an increment are linear). Figure A-7's "2 R2 K2^2 W" is read as
-  !> 2 R2 K2 W^2, as in Figure A-6 (FIDELITY F-04).
-  pure real(dp) function thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+  !> 2 R2 K2 W^2, as in Figure A-6 (FIDELITY F-04). The kinetic-energy term is A-8 over
+  !> T V_T, W/(2g) (V_T2^2 - V_T1^2) / (T V_T), with its own knot and g (ke_fps_per_kt,
+  !> ke_g); with the same constants as V_T it is Figure 2-1's W/(gT) (V_T2 - V_T1) exactly
+  !> (FIDELITY F-28).
+  pure real(dp) function thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(in) :: ac(NAC)
     real(dp) :: vt, q
     vt = 0.5_dp * (v1 + v2) * fps_per_kt
     q = rho * ac(IX_SW) * vt**2
     thrust_fn = r1 * ac(1) * q / 2.0_dp + 2.0_dp * r2 * ac(2) * w**2 / q &
-      + w / (G_FTS2 * t) * (v2 - v1) * fps_per_kt + w / (t * vt) * (h2 - h1)
+      + w / (2.0_dp * ke_g) * ((v2 * ke_fps_per_kt)**2 - (v1 * ke_fps_per_kt)**2) / (t * vt) &
+      + w / (t * vt) * (h2 - h1)
   end function thrust_fn
 
   !> Figure 2-1/A-4/A-5 (A-20): B = K15 T V_T F_n + K16 T exp(K17 h), h the mean altitude.
-  pure real(dp) function burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+  pure real(dp) function burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(in) :: ac(NAC)
     real(dp) :: vt
     vt = 0.5_dp * (v1 + v2) * fps_per_kt
-    burn_turboprop = ac(15) * t * vt * thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt) &
+    burn_turboprop = ac(15) * t * vt * thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g) &
       + ac(16) * t * exp(ac(17) * 0.5_dp * (h1 + h2))
   end function burn_turboprop
 
   !> Figure A-6/A-7 (A-28): the lean and rich fuel flows blended by
   !> delta = exp(K15 (1/T) [|h2 - h1| + (h2 - h1)]), which is 1 unless climbing.
-  pure real(dp) function burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+  pure real(dp) function burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(in) :: ac(NAC)
     real(dp) :: vt, fn, delta
     vt = 0.5_dp * (v1 + v2) * fps_per_kt
-    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
     delta = exp(ac(15) / t * (abs(h2 - h1) + (h2 - h1)))
     burn_piston = delta * t * (ac(16) * vt * fn + ac(17)) &
       + t * (1.0_dp - delta) * (ac(18) * vt**2 * fn**2 + ac(19) * vt * fn + ac(20))
@@ -73,12 +77,12 @@ contains
   !> Figure A-1/A-3 (A-10, A-11): B = T V_T F_n / (V_T A) + T LAM1, with
   !> A = K10 exp(K11 V_T) + K12 (h1^2 + h1 h2 + h2^2)/3 + K13 (h1 + h2)/2 + K14 (A-6, A-7)
   !> and LAM1 = K8 F_n + K9 when F_n reaches K7, else 0.
-  pure real(dp) function burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+  pure real(dp) function burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(in) :: ac(NAC)
     real(dp) :: vt, fn, a, lam1
     vt = 0.5_dp * (v1 + v2) * fps_per_kt
-    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
     a = ac(10) * exp(ac(11) * vt) + ac(12) * (h1**2 + h1 * h2 + h2**2) / 3.0_dp &
       + ac(13) * (h1 + h2) / 2.0_dp + ac(14)
     lam1 = 0.0_dp
@@ -87,17 +91,18 @@ contains
   end function burn_turbojet
 
   !> The burn of one segment by the aircraft's engine form.
-  pure real(dp) function segment_burn(engine, h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+  pure real(dp) function segment_burn(engine, h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, &
+      ke_fps_per_kt, ke_g)
     integer, intent(in) :: engine
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(in) :: ac(NAC)
     select case (engine)
     case (ENGINE_TURBOJET)
-      segment_burn = burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+      segment_burn = burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
     case (ENGINE_PISTON)
-      segment_burn = burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+      segment_burn = burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
     case default
-      segment_burn = burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt)
+      segment_burn = burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
     end select
   end function segment_burn
 

@@ -13,6 +13,10 @@ module fp_kinds
   real(dp), parameter, public :: FPS_PER_KT = FT_PER_NMI / 3600.0_dp
   !> One knot in ft/s with the 6080 ft "nautical mile", as Table B-2 was computed (FIDELITY F-01).
   real(dp), parameter, public :: FPS_PER_KT_6080 = 6080.0_dp / 3600.0_dp
+  !> The kinetic-energy term's constants in the 1982 program: 1 kt = 1.68 ft/s and
+  !> g = 32.17 ft/s^2 (FIDELITY F-28).
+  real(dp), parameter, public :: KE_FPS_PER_KT_1982 = 1.68_dp
+  real(dp), parameter, public :: KE_G_1982 = 32.17_dp
   real(dp), parameter, public :: PI = 3.14159265358979323846_dp
   real(dp), parameter, public :: DEG = PI / 180.0_dp
 

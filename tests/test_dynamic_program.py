@@ -57,7 +57,9 @@ def _brute_force(flight):
                 break
             t = math.hypot(dist, h2 - h1) / ((v1 + v2) / 2 * KT)
             rho = (_node(h1, temp_line) + _node(h2, temp_line)) / 2
-            b = max(fuelplan.segment_burn(ac, h1, h2, v1, v2, t, w, rho), ac["WFIDLE"] * t)
+            # 1982 mode: the kinetic-energy term with the 1982 program's constants (F-28).
+            b = max(fuelplan.segment_burn(ac, h1, h2, v1, v2, t, w, rho, ke_fps_per_kt=1.68, ke_g=32.17),
+                    ac["WFIDLE"] * t)
             phase = "climb" if h2 > h1 else "cruise"
             if b / t > fuelplan.max_fuel_flow(ac, (h1 + h2) / 2, phase):
                 ok = False

@@ -108,7 +108,7 @@ def test_core_checks_array_sizes(king_air):
     burn = np.zeros(2)
     one = np.ones(3)
     status, message = api.fuel_burn(2, king_air.ac, one, one, one * 200, one * 200, one * 60,
-                                    one * 1e4, one * 2e-3, 0.0, 0, 1.7, burn)
+                                    one * 1e4, one * 2e-3, 0.0, 0, 1.7, 1.7, 32.174, burn)
     assert status != 0 and b"sizes" in message if isinstance(message, bytes) else "sizes" in message
     status, message = api.check_aircraft(2, king_air.ac[:-1])
     assert status != 0

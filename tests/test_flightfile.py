@@ -127,4 +127,5 @@ def test_apple2_reprompts_for_landing_weight_at_or_below_empty_weight():
                          capture_output=True, text=True, timeout=60)
     assert run.returncode == 0, run.stderr
     assert "OPERATING EMPTY WEIGHT" in run.stderr
-    assert "DEPARTURE WEIGHT=  11784.4" in run.stdout
+    line = next(ln for ln in run.stdout.splitlines() if ln.startswith("DEPARTURE WEIGHT="))
+    assert abs(float(line.split("=")[1]) - 11784.3645) < 0.1  # the printed Table D-1 value

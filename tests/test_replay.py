@@ -51,8 +51,13 @@ def test_departure_weight_within_0_1_lb(sample_plan, table_d1):
     assert abs(sample_plan.departure_weight - table_d1["departure_weight"]) < 0.1
 
 
-@pytest.mark.xfail(strict=True, reason="W(1,1,1) = 11784.4335 against the printed 11784.3645: "
-                   "+0.069 lb, the backward sum of the open residues of segments 1, 3, 8 and 4")
+def test_departure_weight_within_0_0002_lb(sample_plan, table_d1):
+    # With the 1982 kinetic-energy constants (F-28) W(1,1,1) comes within 0.0001 lb.
+    assert abs(sample_plan.departure_weight - table_d1["departure_weight"]) < 0.0002
+
+
+@pytest.mark.xfail(strict=True, reason="R-3: W(1,1,1) = 11784.36440 against the printed "
+                   "11784.3645: -0.00010 lb, one unit of the last printed digit")
 def test_departure_weight_to_printed_digits(sample_plan, table_d1):
     assert round(sample_plan.departure_weight, 4) == table_d1["departure_weight"]
 
@@ -62,12 +67,11 @@ def test_every_burn_within_0_05_lb(sample_plan):
 
 
 def test_at_least_6_of_9_burns_to_printed_digits(sample_plan):
-    assert (np.round(sample_plan.segment_burn, 2) == PRINTED_BURNS).sum() >= 6
+    assert (np.round(sample_plan.segment_burn, 2) == PRINTED_BURNS).sum() >= 8
 
 
-# The open residues, each stated (core value - printed), docs/fidelity.md R-1..R-3.
-_OPEN = {0: "+0.0185 lb (109.6385 vs 109.62), R-1", 3: "+0.0059 lb (40.5259 vs 40.52), R-2",
-         7: "+0.0422 lb (40.0622 vs 40.02), R-1"}
+# The open residue, stated (core value - printed), docs/fidelity.md R-2.
+_OPEN = {3: "R-2: +0.0058 lb (40.5258 vs 40.52), the constant-speed segment 4"}
 
 
 @pytest.mark.parametrize("k", range(9), ids=[f"segment{k + 1}" for k in range(9)])
@@ -94,13 +98,20 @@ def test_burn_evaluations_pruned_below_the_full_count(sample_plan):
     assert 0 < sample_plan.burn_evaluations < 100 + 7 * 100 * 100 + 100
 
 
+def test_counts_agree_with_the_independent_reconstruction(sample_plan):
+    # table-d1-findings.md counted 28,509 burns with the pruning checks first, and the 2% rule
+    # firing in 31 states, never on the optimal path.
+    assert sample_plan.burn_evaluations == 28509
+    assert sample_plan.two_percent_kept == 31
+
+
 # ---- the printout, line by line ------------------------------------------------------------
 
 KNOWN_LINE_DIFFS = {
     "TEMP= -22.50": "as-run temperature -22.0 (F-20)",
     "TEMP= -62.90": "as-run temperature -62.0 (F-20)",
-    "DEPARTURE WEIGHT=": "+0.069 lb",
-    "109.62": "segment 1", "40.52": "segment 4", "40.02": "segment 8",
+    "DEPARTURE WEIGHT=": "-0.0001 lb (R-3)",
+    "40.52": "segment 4 (R-2)",
 }
 
 

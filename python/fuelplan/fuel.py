@@ -15,7 +15,7 @@ from .errors import FlightInputError, check_status
 
 __all__ = ["segment_burn", "max_fuel_flow", "idle_fuel_flow", "isa_density",
            "density_from_temperature", "pressure_altitude", "FPS_PER_KT", "FPS_PER_KT_6080",
-           "RHO0_ISA", "RHO0_B4", "PHASES"]
+           "RHO0_ISA", "RHO0_B4", "PHASES", "G", "KE_FPS_PER_KT_1982", "KE_G_1982"]
 
 _api = _wrapped.Fuelplan_Api
 
@@ -23,6 +23,11 @@ _api = _wrapped.Fuelplan_Api
 FPS_PER_KT = 6076.1155 / 3600.0
 #: 1 kt in ft/s with a 6080 ft nautical mile: what Table B-2 was computed with.
 FPS_PER_KT_6080 = 6080.0 / 3600.0
+#: Gravitational acceleration, ft/s^2.
+G = 32.174
+#: The kinetic-energy term's knot (ft/s) and g (ft/s^2) in the 1982 program (F-28).
+KE_FPS_PER_KT_1982 = 1.68
+KE_G_1982 = 32.17
 #: ISA sea-level density, slug/ft^3.
 RHO0_ISA = 0.0023769
 #: The sea-level density that reproduces Table B-4.
@@ -45,7 +50,8 @@ def _result(out: np.ndarray, shape):
 
 def segment_burn(aircraft: Aircraft, h1, h2, v1, v2, time, weight, density, *,
                  flap: float = 0.0, gear_down: bool = False,
-                 fps_per_kt: float = FPS_PER_KT):
+                 fps_per_kt: float = FPS_PER_KT, ke_fps_per_kt: float | None = None,
+                 ke_g: float = G):
     """Fuel burn B (lb) over a segment, Figures A-3/A-5/A-7 by the aircraft's engine form.
 
     Parameters
@@ -67,12 +73,18 @@ def segment_burn(aircraft: Aircraft, h1, h2, v1, v2, time, weight, density, *,
         Landing gear down (R1 from the GD row of Figure 2-2).
     fps_per_kt : float
         ft/s per knot: :data:`FPS_PER_KT` (default) or :data:`FPS_PER_KT_6080`.
+    ke_fps_per_kt, ke_g : float
+        The knot and g of the kinetic-energy term, W/(2g) (V2^2 - V1^2)/(T V_T): by default
+        ``fps_per_kt`` and :data:`G`, which is Figure 2-1 exactly; the 1982 program used
+        :data:`KE_FPS_PER_KT_1982` and :data:`KE_G_1982` (docs/fidelity.md F-28).
     """
     shape, (a_h1, a_h2, a_v1, a_v2, a_t, a_w, a_rho) = _arrays(h1, h2, v1, v2, time, weight, density)
     burn = np.zeros(a_h1.size, dtype=np.float64)
     status, message = _api.fuel_burn(aircraft.engine_code, aircraft.ac, a_h1, a_h2, a_v1, a_v2,
                                      a_t, a_w, a_rho, float(flap), int(bool(gear_down)),
-                                     float(fps_per_kt), burn)
+                                     float(fps_per_kt),
+                                     float(fps_per_kt if ke_fps_per_kt is None else ke_fps_per_kt),
+                                     float(ke_g), burn)
     check_status(status, message)
     return _result(burn, shape)
 
