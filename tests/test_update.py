@@ -128,3 +128,9 @@ def test_apple2_update_session():
     assert run.returncode == 0, run.stderr
     assert "UPDATED PATH FUEL BURN" in run.stdout
     assert "UPDATED ARRIVAL WEIGHT=" in run.stdout
+
+
+def test_to_dataframe(sample_plan):
+    df = sample_plan.to_dataframe()
+    assert list(df["distance"]) == list(sample_plan.distance_nodes)
+    assert df["burn_to_next"].iloc[:-1].tolist() == sample_plan.segment_burn.tolist()
