@@ -32,6 +32,9 @@ core_sources = files(
   'fortran/weather.f90',
   'fortran/matrix.f90',
   'fortran/dynamic_program.f90',
+  'fortran/ridge.f90',
+  'fortran/route_weather.f90',
+  'fortran/restricted_move.f90',
   'fortran/flight.f90',
   'fortran/api.f90',
 )
@@ -82,6 +85,7 @@ py.install_sources(
   'python/fuelplan/report.py',
   'python/fuelplan/apple2.py',
   'python/fuelplan/replay.py',
+  'python/fuelplan/section7.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

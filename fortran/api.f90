@@ -12,6 +12,10 @@ module fuelplan_api
   use fp_dynamic_program, only: problem, i8, run_dynamic_program, optimum_path, path_burn, &
     node_conditions
   use fp_flight, only: build_problem
+  use fp_ridge, only: NRIDGE, check_ridge, trip_constants, fit_ridge
+  use fp_route_weather, only: weather_problem
+  use fp_restricted_move, only: plane_move_count, diagonal_distances, plane_nodes, &
+    run_restricted_move, restricted_path
   use, intrinsic :: ieee_arithmetic, only: ieee_is_nan
   implicit none
   private
@@ -19,7 +23,8 @@ module fuelplan_api
   ! i8 is public so that the generated wrapper, which uses this module whole, sees the kind.
   public :: i8
   public :: aircraft_size, aircraft_constant_name, aircraft_constant_required, check_aircraft, &
-    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan
+    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, &
+    restricted_move_plan, ridge_constants_fit
 
 contains
 
@@ -299,6 +304,127 @@ contains
     call pressure_altitudes(pb, upd_path_h, upd_hp)
     call path_burn(pb, upd_path_h, upd_path_v, w(1, 1, 1), wset, upd_burn, upd_weight, upd_time, status, message)
   end subroutine plan
+
+  !> Section 7 (Figure 7-2, 7.3): the restricted-move planner. The flight's inputs are those
+  !> of `plan` and are checked by the same build_problem (the Section 4 matrix it builds is not
+  !> used; altitude and velocity nodes are spread, alt_given = vel_given = 0). ridge holds the
+  !> aircraft's constants for its reference trip (fp_ridge layout); they are scaled to this
+  !> trip (its last waypoint) and to the plane, nk x np, the shape of node_h. constrained = 1
+  !> applies Section 4.3's constraints (maximum fuel flow, smoothness, climb gradient).
+  !> Out: node_h, node_v (nk,np), the density altitude and TAS of every node; id_dist(q), the
+  !> distance of each diagonal, q = nk + np - 1; w (nk,np), the weights; move (nk,np), 1 for
+  !> the I_k move, 2 for the I_p move; kpath, ppath (q), the optimum path; path_h, path_v,
+  !> path_hp (q), its density altitude, TAS and pressure altitude; seg_burn, seg_time (q-1),
+  !> its burns forward from W(1,1) (E.1.3 item 11); path_weight (q); moves, the plane's move
+  !> count; evals, the fuel-burn calculations made; ridge_trip, the constants used.
+  subroutine restricted_move_plan(engine, ac, ridge, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, &
+      landing_weight, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, &
+      constrained, climb_gradient, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
+      path_hp, seg_burn, seg_time, path_weight, ridge_trip, moves, evals, mtow_exceeded, status, message)
+    integer, intent(in) :: engine, mode, constrained
+    real(dp), intent(in) :: ac(:), ridge(:)
+    real(dp), intent(in) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(in) :: climb_gradient
+    real(dp), intent(inout) :: node_h(:, :), node_v(:, :), id_dist(:), w(:, :)
+    integer, intent(inout) :: move(:, :), kpath(:), ppath(:)
+    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    real(dp), intent(inout) :: ridge_trip(:)
+    integer, intent(out) :: moves, mtow_exceeded
+    integer(i8), intent(out) :: evals
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    type(problem) :: pb4, pb
+    integer :: nk, np, q, k
+    real(dp) :: alt2(2), vel2(2), trip, wset(size(id_dist))
+    real(dp), allocatable :: d4(:)
+
+    moves = 0
+    evals = 0
+    mtow_exceeded = 0
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    call check_ridge(ridge, status, message)
+    if (status /= FP_OK) return
+    nk = size(node_h, 1)
+    np = size(node_h, 2)
+    q = nk + np - 1
+    if (nk < 2 .or. np < 2 .or. nk > 99 .or. np > 99) then
+      call set_error(status, message, FP_ERR_VALUE, 'plane: I_k and I_p must each run over 2 to 99 nodes'); return
+    end if
+    if (any(shape(node_v) /= [nk, np]) .or. any(shape(w) /= [nk, np]) .or. any(shape(move) /= [nk, np])) then
+      call set_error(status, message, FP_ERR_SIZE, 'plane arrays: must all be nk x np'); return
+    end if
+    if (any([size(id_dist), size(kpath), size(ppath), size(path_h), size(path_v), size(path_hp), &
+             size(path_weight)] /= q)) then
+      call set_error(status, message, FP_ERR_SIZE, 'path arrays: must have nk + np - 1 elements'); return
+    end if
+    if (any([size(seg_burn), size(seg_time)] /= q - 1) .or. size(ridge_trip) /= NRIDGE) then
+      call set_error(status, message, FP_ERR_SIZE, 'segment arrays: must have nk + np - 2 elements'); return
+    end if
+
+    ! The same checks of the flight as the Section 4 planner.
+    allocate (d4(max(q, size(wp_dist))))
+    call build_problem(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, &
+      0, alt2, 0, vel2, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, &
+      climb_gradient, 0.0_dp, d4, pb4, status, message)
+    if (status /= FP_OK) return
+
+    trip = wp_dist(size(wp_dist))
+    call diagonal_distances(trip, id_dist)
+    call weather_problem(engine, ac, mode, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, wx_dir, &
+      wx_speed, wx_temp, id_dist, pb, status, message)
+    if (status /= FP_OK) return
+    call trip_constants(ridge, ceiling, trip, nk, np, ridge_trip)
+    call plane_nodes(ridge_trip, trip, id_dist, dep_alt, dep_vel, arr_alt, arr_vel, node_h, node_v)
+    moves = plane_move_count(nk, np)
+    call run_restricted_move(pb, node_h, node_v, landing_weight, constrained /= 0, climb_gradient, w, move, evals)
+    if (w(1, 1) > W_UNREACHABLE) then
+      if (constrained /= 0) then
+        call set_error(status, message, FP_ERR_INFEASIBLE, 'no restricted-move path satisfies the constraints ' &
+          //'of Section 4.3 (maximum fuel flow, climb gradient, smoothness)')
+      else
+        call set_error(status, message, FP_ERR_INFEASIBLE, 'no restricted-move path has a positive ground speed')
+      end if
+      return
+    end if
+    call restricted_path(move, kpath, ppath)
+    do k = 1, q
+      path_h(k) = node_h(kpath(k), ppath(k))
+      path_v(k) = node_v(kpath(k), ppath(k))
+    end do
+    call pressure_altitudes(pb, path_h, path_hp)
+    wset = -1.0_dp
+    call path_burn(pb, path_h, path_v, w(1, 1), wset, seg_burn, path_weight, seg_time, status, message)
+    if (status /= FP_OK) return
+    if (w(1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
+  end subroutine restricted_move_plan
+
+  !> E.3.2 as a tool (fp_ridge's fit_ridge): the ridge constants of an aircraft from a
+  !> handbook climb/cruise/descent table of a trip of trip_distance nmi, for a plane of
+  !> plane x plane nodes and `points` distance indices. Out: ridge (NRIDGE constants), id (the
+  !> rows' I_d), alt_fit, vel_fit (the fitted ridge at the rows) and the rms residuals.
+  subroutine ridge_constants_fit(trip_distance, points, plane, dist, alt, vel, ridge, id, alt_fit, &
+      vel_fit, alt_rms, vel_rms, status, message)
+    real(dp), intent(in) :: trip_distance
+    integer, intent(in) :: points, plane
+    real(dp), intent(in) :: dist(:), alt(:), vel(:)
+    real(dp), intent(inout) :: ridge(:), id(:), alt_fit(:), vel_fit(:)
+    real(dp), intent(out) :: alt_rms, vel_rms
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: rc(NRIDGE)
+    alt_rms = 0.0_dp
+    vel_rms = 0.0_dp
+    if (size(ridge) /= NRIDGE) then
+      call set_error(status, message, FP_ERR_SIZE, 'ridge constants: wrong array size'); return
+    end if
+    call fit_ridge(trip_distance, points, plane, dist, alt, vel, rc, id, alt_fit, vel_fit, alt_rms, &
+      vel_rms, status, message)
+    ridge = rc
+  end subroutine ridge_constants_fit
 
   !> Section 4.3 step 5 along a path of density altitudes.
   pure subroutine pressure_altitudes(pb, h, hp)

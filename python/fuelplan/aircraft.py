@@ -63,6 +63,9 @@ class Aircraft:
         Every constant under its printed name; the polynomial rows as ``A1_TAKEOFF`` ...
     source : str
         Where the constants come from (the report's table).
+    ridge : dict
+        The ridge constants of Section 7 / E.3.2 (``C1`` ... ``C16``, ``VB``,
+        ``TRIP_DISTANCE``, ``PLANE``), from the file's ``[ridge]`` table; empty when it has none.
     ac : numpy.ndarray
         The constants as the core's float64 array, in :data:`CONSTANT_NAMES` order.
     """
@@ -71,6 +74,7 @@ class Aircraft:
     engine: str
     constants: dict[str, float]
     source: str = ""
+    ridge: dict = field(default_factory=dict, repr=False, compare=False)
     ac: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -123,8 +127,11 @@ class Aircraft:
         for key, value in constants.items():
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise AircraftError(f"{key}: not a number in {path}")
+        ridge = doc.get("ridge", {})
+        if not isinstance(ridge, dict):
+            raise AircraftError(f"ridge: should be a table in {path}")
         return cls(name=str(doc["name"]), engine=str(doc["engine"]), constants=constants,
-                   source=str(doc.get("source", path)))
+                   source=str(doc.get("source", path)), ridge=dict(ridge))
 
 
 def available_aircraft() -> list[str]:

@@ -62,6 +62,10 @@ def _cmd_plan(args) -> int:
     updates, departure_weight = flight_updates(flight)
     if args.mode:
         flight = dataclasses.replace(flight, mode=args.mode)
+    if args.method == "restricted-move":  # Section 7 (python/fuelplan/section7.py)
+        from .section7 import cli_plan
+
+        return cli_plan(args, flight)
     result = plan(flight, updates=updates, departure_weight=departure_weight)
     if args.plot:
         from .plots import plot_plan
@@ -106,6 +110,8 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Plan a flight from a flight file and print the Table D-1-style report.")
     p.add_argument("flight", help="the flight file, e.g. fixtures/flights/appendix_d.toml")
     p.add_argument("--mode", choices=["1982", "report"], help="override the file's mode")
+    p.add_argument("--method", choices=["section4", "restricted-move"], default="section4",
+                   help="the Section 4 dynamic program (default) or Section 7's restricted-move technique")
     out = p.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="print the plan as JSON (the schema of replay --json)")
     out.add_argument("--csv", action="store_true", help="print the path and segments as CSV")
@@ -118,6 +124,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true",
                    help="print a JSON list of rows (table, rpm, mp, h, v, fb_ref, fb_cal_printed, fb_cal)")
     p.set_defaults(func=_cmd_tables)
+
+    from .section7 import add_parsers  # compare-methods, fit-ridge (Section 7)
+
+    add_parsers(sub)
     return parser
 
 

@@ -1,0 +1,92 @@
+!> Section 3.3 weather at any list of route distances, as a `problem` that node_conditions,
+!> move_burn and path_burn accept. It follows fp_flight's build_problem exactly (the same
+!> waypoint fits, the same linear interpolation between waypoints, the same course rules of
+!> both modes, FIDELITY F-11) for distances that need not be Section 4.2's inserted nodes,
+!> such as the I_d diagonals of Section 7. The Section 4 problem is not touched.
+module fp_route_weather
+  use fp_kinds, only: dp
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_ORDER, FP_ERR_VALUE, set_error
+  use fp_aircraft, only: NAC
+  use fp_weather, only: NCOEF, fit_waypoint, interpolate_coefficients
+  use fp_matrix, only: strictly_increasing
+  use fp_dynamic_program, only: problem, MODE_1982
+  implicit none
+  private
+
+  public :: weather_problem
+
+contains
+
+  !> A problem holding, at each distance d(k) (nmi, strictly increasing, d(1) = 0 and the last
+  !> the arrival waypoint), the weather coefficients and courses; no node matrix (m = n = 0).
+  !> The waypoints are taken as already checked by build_problem.
+  pure subroutine weather_problem(engine, ac, mode, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, d, pb, status, message)
+    integer, intent(in) :: engine, mode
+    real(dp), intent(in) :: ac(NAC)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(in) :: d(:)
+    type(problem), intent(out) :: pb
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: nwp, p, k, w, first
+    integer :: wp_before(size(d))
+    real(dp) :: wpcoef(NCOEF, size(wp_dist))
+
+    status = FP_OK
+    message = ''
+    nwp = size(wp_dist)
+    p = size(d)
+    if (.not. strictly_increasing(d) .or. p < 2) then
+      call set_error(status, message, FP_ERR_ORDER, 'route distances: must be strictly increasing'); return
+    end if
+    if (d(1) /= wp_dist(1) .or. abs(d(p) - wp_dist(nwp)) > 1.0e-9_dp * wp_dist(nwp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'route distances: must run from the departure to the arrival'); return
+    end if
+
+    first = 1
+    do w = 1, nwp
+      call fit_waypoint(wp_variation(w), wx_alt(first:first + wx_count(w) - 1), &
+        wx_dir(first:first + wx_count(w) - 1), wx_speed(first:first + wx_count(w) - 1), &
+        wx_temp(first:first + wx_count(w) - 1), wpcoef(:, w), status, message)
+      if (status /= FP_OK) return
+      first = first + wx_count(w)
+    end do
+
+    pb%engine = engine
+    pb%mode = mode
+    pb%ac = ac
+    pb%p = p
+    allocate (pb%d(p), pb%coef(NCOEF, p), pb%course_out(p), pb%course_in(p))
+    pb%d = d
+    pb%d(p) = wp_dist(nwp)
+    do k = 1, p
+      ! The waypoint at or before d(k) (the arrival waypoint for the last distance).
+      wp_before(k) = 1
+      do w = 1, nwp
+        if (wp_dist(w) <= pb%d(k)) wp_before(k) = w
+      end do
+      w = wp_before(k)
+      if (w == nwp .or. pb%d(k) == wp_dist(w)) then
+        pb%coef(:, k) = wpcoef(:, w)
+      else
+        pb%coef(:, k) = interpolate_coefficients(wpcoef(:, w), wpcoef(:, w + 1), wp_dist(w), &
+          wp_dist(w + 1), pb%d(k))
+      end if
+    end do
+    if (mode == MODE_1982) then
+      ! FIDELITY F-11, as build_problem: course 0 at every node but the arrival.
+      pb%course_out = 0.0_dp
+      pb%course_out(p) = wp_heading(nwp)
+      pb%course_in = pb%course_out
+    else
+      do k = 1, p
+        pb%course_out(k) = wp_heading(wp_before(k))
+      end do
+      pb%course_in(1) = pb%course_out(1)
+      pb%course_in(2:p) = pb%course_out(1:p - 1)
+    end if
+  end subroutine weather_problem
+end module fp_route_weather
