@@ -370,15 +370,17 @@ class Comparison:
                 lines.append(f"{r.name:<44} {'-':>9} {'-':>9} {'-':>7} {'-':>9} "
                              f"{(r.evaluations if r.evaluations is not None else '-'):>8}  {r.structure}")
                 continue
-            ref = r.fuel if r.fuel is not None else r.forward
-            rel = f"{100.0 * (ref / base.fuel - 1.0):+6.1f}%" if base is not None else ""
+            # like with like: the DP's fuel against the first row's, a flown profile's forward
+            # burns against the first row's forward burns
+            ratio = r.fuel / base.fuel if r.fuel is not None else r.forward / base.forward
+            rel = f"{100.0 * (ratio - 1.0):+6.1f}%" if base is not None else ""
             fuel = f"{r.fuel:9.2f}" if r.fuel is not None else f"{'-':>9}"
             lines.append(f"{r.name:<44} {fuel} {r.forward:9.2f} {rel:>7} {r.time / 60.0:9.1f} "
                          f"{(r.evaluations if r.evaluations is not None else '-'):>8}  {r.structure}")
         notes = [f"  {r.name}: {r.note}" for r in self.rows if r.note]
         lines += ["", "fuel: the dynamic program's, departure weight less landing weight; fwd: the sum of the",
                   "path's burns flown forward from that departure weight (E.1.3 item 11); vs S4: against",
-                  "the first row; burns: fuel-burn calculations made."]
+                  "the first row (fuel against fuel, or fwd against fwd); burns: fuel-burn calculations made."]
         if notes:
             lines += [""] + notes
         for r in self.rows:
