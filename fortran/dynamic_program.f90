@@ -2,7 +2,8 @@
 !> (Appendix E.1.1): node weights W(i,j,k), the packed path array IOP = OH*100 + OV and the
 !> packed flag array IFLAG = ALT*10 + VEL. One routine a step of Section 4.3.
 module fp_dynamic_program
-  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE
+  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE, &
+    KE_FPS_PER_KT_1982, KE_G_1982
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE
   use fp_atmosphere, only: density_a14, pressure_altitude_step5
@@ -44,10 +45,41 @@ module fp_dynamic_program
     real(dp) :: two_percent = 0.02_dp      !< step 2d
   end type problem
 
-  public :: infeasibility_message, node_conditions, prepare_nodes, move_burn, initial_segment, generic_segment, &
+  public :: apply_mode, infeasibility_message, node_conditions, prepare_nodes, move_burn, initial_segment, generic_segment, &
     optimum_path, path_burn, run_dynamic_program, pack_iop, pack_iflag
 
 contains
+
+  !> What the two modes change (docs/fidelity.md): the courses of the nodes and the
+  !> constants of the kinetic-energy term. pb%mode, pb%p and pb%course_* must be set up;
+  !> wp_before(k) is the waypoint at or before node k.
+  pure subroutine apply_mode(pb, wp_heading, wp_before)
+    type(problem), intent(inout) :: pb
+    real(dp), intent(in) :: wp_heading(:)
+    integer, intent(in) :: wp_before(:)
+    integer :: k, p
+    p = pb%p
+    if (pb%mode == MODE_1982) then
+      ! FIDELITY F-28: the 1982 program's kinetic-energy term used its own rounded constants.
+      pb%ke_fps_per_kt = KE_FPS_PER_KT_1982
+      pb%ke_g = KE_G_1982
+      ! FIDELITY F-11: the 1982 run took the north wind (course 0) at every node but the
+      ! arrival, which took the last waypoint's heading.
+      pb%course_out = 0.0_dp
+      pb%course_out(p) = wp_heading(size(wp_heading))
+      pb%course_in = pb%course_out
+    else
+      pb%ke_fps_per_kt = FPS_PER_KT
+      pb%ke_g = G_FTS2
+      ! Section 4.2: a node takes its waypoint's heading, an inserted node that of D_q; a
+      ! segment flies the course of the node it leaves.
+      do k = 1, p
+        pb%course_out(k) = wp_heading(wp_before(k))
+      end do
+      pb%course_in(1) = pb%course_out(1)
+      pb%course_in(2:p) = pb%course_out(1:p - 1)
+    end if
+  end subroutine apply_mode
 
   pure integer function pack_iop(oh, ov)
     integer, intent(in) :: oh, ov

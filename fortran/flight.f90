@@ -2,13 +2,13 @@
 !> dynamic program solves (nodes, weather at every node, courses).
 module fp_flight
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-  use fp_kinds, only: dp, KE_FPS_PER_KT_1982, KE_G_1982
+  use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
     FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
   use fp_weather, only: NCOEF, fit_waypoint, interpolate_coefficients
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
-  use fp_dynamic_program, only: problem, MODE_1982, MODE_REPORT, prepare_nodes
+  use fp_dynamic_program, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode
   implicit none
   private
 
@@ -223,24 +223,7 @@ contains
     pb%h(1, p) = arr_alt
     pb%v(1, p) = arr_vel
 
-    if (mode == MODE_1982) then
-      ! FIDELITY F-28: the 1982 program's kinetic-energy term used its own rounded constants.
-      pb%ke_fps_per_kt = KE_FPS_PER_KT_1982
-      pb%ke_g = KE_G_1982
-      ! FIDELITY F-11: the 1982 run took the north wind (course 0) at every node but the
-      ! arrival, which took the last waypoint's heading.
-      pb%course_out = 0.0_dp
-      pb%course_out(p) = wp_heading(nwp)
-      pb%course_in = pb%course_out
-    else
-      ! Section 4.2: a node takes its waypoint's heading, an inserted node that of D_q; a
-      ! segment flies the course of the node it leaves.
-      do k = 1, p
-        pb%course_out(k) = wp_heading(wp_before(k))
-      end do
-      pb%course_in(1) = pb%course_out(1)
-      pb%course_in(2:p) = pb%course_out(1:p - 1)
-    end if
+    call apply_mode(pb, wp_heading, wp_before)
     call prepare_nodes(pb, status, message)
 
   contains

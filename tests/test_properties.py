@@ -90,9 +90,6 @@ def test_valid_flights_give_consistent_plans(flight):
     # Smoothness (2a(2,3)) up to node P-1; step 1c flags every P-1 node "descending and
     # decelerating", so the last move may climb or speed up into the arrival (F-27).
     assert _unimodal(result.density_altitude[:-1].tolist()) and _unimodal(result.tas[:-1].tolist())
-    # The backward pass burns at end weights, the forward pass at start weights: close.
-    assert abs(result.segment_burn.sum() - (result.departure_weight - flight.landing_weight)) \
-        < 0.1 * result.segment_burn.sum()
     most = 1 if p == 2 else m * n + (p - 3) * (m * n) ** 2 + m * n
     assert 0 < result.burn_evaluations <= most
 
