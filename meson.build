@@ -15,7 +15,9 @@ incdir_f2py = run_command(py, ['-c', 'import numpy.f2py; print(numpy.f2py.get_in
   check: true).stdout().strip()
 np_inc = include_directories(incdir_numpy, incdir_f2py)
 
-fortran_args = []
+# The core never traps on floating-point exceptions (and gfortran's -ffpe-trap has no effect
+# in an extension module): saying so lets the dynamic program's masked loops vectorise.
+fortran_args = fc.get_supported_arguments('-fno-trapping-math')
 if get_option('buildtype') == 'debug'
   # -fcheck=all alone trips on the wrapper's recursion guard (build-facts.md)
   fortran_args += fc.get_supported_arguments('-fcheck=all,no-recursion', '-Wall', '-Wextra',

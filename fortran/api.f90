@@ -292,8 +292,10 @@ contains
     if (status /= FP_OK) return
 
     allocate (cuts(NCUT, p))
-    call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, cuts)
+    call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, .false., cuts)
     if (w(1, 1, 1) > W_UNREACHABLE) then
+      ! Run again, counting which constraints cut the paths, for the message.
+      call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, .true., cuts)
       status = FP_ERR_INFEASIBLE
       call infeasibility_message(pb, w, cuts, message)
       return

@@ -5,9 +5,9 @@ module fp_dynamic_program
   use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE, &
     KE_FPS_PER_KT_1982, KE_G_1982
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, FP_ERR_WEATHER, set_error, real_text
-  use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE
+  use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE, IX_SW, ENGINE_TURBOPROP
   use fp_atmosphere, only: density_a14, pressure_altitude_step5
-  use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow
+  use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow, burn_from_thrust
   use fp_weather, only: NCOEF, headwind, temperature_at
   implicit none
   private
@@ -228,88 +228,189 @@ contains
 
   !> Step 2 for the stage from k-1 to k: for each (i,j,k-1), every (m,n,k) under the
   !> constraints of 2a, the best by 2d with the 2% rule, the flags by 2e. At k-1 = 1 only
-  !> (1,1,1) (step 3). n2pct counts the states where the 2% rule kept the constant move.
-  pure subroutine generic_segment(pb, k, w, iop, iflag, evals, n2pct, cuts)
+  !> (1,1,1) (step 3). n2pct counts the states where the 2% rule kept the constant move;
+  !> with diagnose, cuts counts the forbidden moves by reason (for the infeasibility message).
+  !>
+  !> The burn is move_burn's, evaluated for speed: what depends on the altitudes alone
+  !> (slant distance, gradient, density, headwind, exp(K17 h), maximum fuel flow) once per
+  !> pair (m,i), what depends on the speeds alone once per (n,j), the climbs steeper than
+  !> 2a(4) never evaluated, and the inner loop over m, contiguous in W(m,n,k). For the
+  !> turboprop, Figure 2-1 multiplied out: with D = K1 q/2 + 2 K2 W^2/q (q = rho S V_T^2),
+  !>   B = T (K15 V_T D + K16 e^(K17 h)) + K15 W (dKE + dh),  dKE = (V_T2^2 - V_T1^2)/(2g),
+  !> which needs one division a move; other engine forms go through burn_from_thrust.
+  pure subroutine generic_segment(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts)
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
     integer(i8), intent(inout) :: evals
     integer, intent(inout) :: n2pct
+    logical, intent(in) :: diagnose
     integer, intent(inout) :: cuts(NCUT)
-    integer :: i, j, m, n, mlast, nlast, mb, nb, alt, vel, fl
-    real(dp) :: b, t, best, bbest, bconst, cand, h1, v1
-    logical :: ok, const_ok
+    integer :: i, j, m, n, ilast, jlast, mb, nb, alt, vel, nm, nn, c, mtop, m8
+    real(dp) :: okd, decd
+    real(dp) :: dist, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, best, idle, fn
+    real(dp) :: a1, a2, k15, acc(8)
+    real(dp), allocatable :: dh(:, :), slant(:, :), rs(:, :), inv_rs(:, :), hwbar(:, :), e16(:, :)
+    real(dp), allocatable :: e17(:, :), ffmax(:, :), cand(:), burn(:, :), tmax(:), cmin(:)
+    integer, allocatable :: mtops(:), mfirst(:), altf(:, :), velf(:, :)
+    real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :), nevacc(:)
+    logical :: decel, turboprop
 
-    mlast = pb%m
-    nlast = pb%n
+    nm = pb%m
+    nn = pb%n
+    ilast = nm
+    jlast = nn
     if (k - 1 == 1) then
-      mlast = 1
-      nlast = 1
+      ilast = 1
+      jlast = 1
     end if
-    do j = 1, nlast
-      do i = 1, mlast
+    turboprop = pb%engine == ENGINE_TURBOPROP
+    dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
+    idle = idle_fuel_flow(pb%ac)
+    k15 = pb%ac(15)
+    a1 = pb%ac(15) * pb%ac(1) / 2.0_dp
+    a2 = 2.0_dp * pb%ac(15) * pb%ac(2)
+    allocate (dh(nm, ilast), slant(nm, ilast), rs(nm, ilast), inv_rs(nm, ilast), hwbar(nm, ilast), &
+      e16(nm, ilast), e17(nm, ilast), ffmax(nm, ilast), mtops(ilast), cand(nm), burn(nm, nn), &
+      altf(nm, nn), velf(nm, nn), tmax(nm), cmin(nn), mfirst(nn))
+    do i = 1, ilast
+      h1 = pb%h(i, k - 1)
+      mtops(i) = 0
+      do m = 1, nm
+        dh(m, i) = pb%h(m, k) - h1
+        slant(m, i) = sqrt(dist**2 + dh(m, i)**2)
+        ! 2a(4): the nodes above mtops(i) climb too steeply (h(m,k) increases with m).
+        if (climb_allowed(pb, k, h1, pb%h(m, k))) mtops(i) = m
+        rs(m, i) = 0.5_dp * (pb%rho(i, k - 1) + pb%rho(m, k)) * pb%ac(IX_SW)
+        inv_rs(m, i) = 1.0_dp / rs(m, i)
+        hwbar(m, i) = 0.5_dp * (pb%hw_out(i, k - 1) + pb%hw_in(m, k))
+        e17(m, i) = exp(pb%ac(17) * 0.5_dp * (h1 + pb%h(m, k)))
+        e16(m, i) = pb%ac(16) * e17(m, i)
+        ffmax(m, i) = max_fuel_flow(0.5_dp * (h1 + pb%h(m, k)), merge(PHASE_CLIMB, PHASE_CRUISE, dh(m, i) > 0.0_dp), &
+          pb%ac)
+      end do
+    end do
+    altf = iflag(:, :, k) / 10
+    velf = mod(iflag(:, :, k), 10)
+    allocate (wok(nm, nn), altd(nm, nn), veld(nm, nn), desc(nm, ilast), nevacc(nm))
+    wok = merge(1.0_dp, 0.0_dp, w(:, :, k) <= W_UNREACHABLE)
+    altd = real(altf, dp)
+    veld = real(velf, dp)
+    do i = 1, ilast
+      desc(:, i) = merge(1.0_dp, 0.0_dp, pb%h(i, k - 1) > pb%h(:, k))
+    end do
+
+    do j = 1, jlast
+      v1 = pb%v(j, k - 1)
+      do i = 1, ilast
         h1 = pb%h(i, k - 1)
-        v1 = pb%v(j, k - 1)
-        best = huge(1.0_dp)
-        bbest = B_FORBIDDEN
-        mb = 1
-        nb = 1
-        bconst = B_FORBIDDEN
-        const_ok = .false.
-        do m = 1, pb%m
-          do n = 1, pb%n
-            b = B_FORBIDDEN
-            fl = iflag(m, n, k)
-            if (w(m, n, k) > W_UNREACHABLE) then                        ! 2a(5)
-              cuts(CUT_UNREACHABLE) = cuts(CUT_UNREACHABLE) + 1
-            else if (h1 > pb%h(m, k) .and. fl / 10 == 0) then           ! 2a(2), F-16
-              cuts(CUT_DESCENT) = cuts(CUT_DESCENT) + 1
-            else if (v1 > pb%v(n, k) .and. mod(fl, 10) == 0) then       ! 2a(3), F-16
-              cuts(CUT_DECELERATION) = cuts(CUT_DECELERATION) + 1
-            else if (.not. climb_allowed(pb, k, h1, pb%h(m, k))) then   ! 2a(4)
-              cuts(CUT_GRADIENT) = cuts(CUT_GRADIENT) + 1
-            else
-              call move_burn(pb, k, h1, v1, pb%rho(i, k - 1), pb%hw_out(i, k - 1), &
-                pb%h(m, k), pb%v(n, k), pb%rho(m, k), pb%hw_in(m, k), w(m, n, k), b, t, ok)
-              if (ok) then
-                evals = evals + 1
-                if (over_max_flow(pb, h1, pb%h(m, k), b, t)) then       ! 2a(1)
-                  b = B_FORBIDDEN
-                  cuts(CUT_MAX_FLOW) = cuts(CUT_MAX_FLOW) + 1
-                end if
-              else
-                cuts(CUT_GROUND_SPEED) = cuts(CUT_GROUND_SPEED) + 1
-              end if
-            end if
-            cand = b + w(m, n, k)                                       ! 2d
-            if (cand < best) then
-              best = cand
-              bbest = b
-              mb = m
-              nb = n
-            end if
-            if (m == i .and. n == j) then
-              bconst = b
-              const_ok = b < B_FORBIDDEN
-            end if
+        mtop = mtops(i)
+        nevacc = 0.0_dp
+        do n = 1, nn
+          v2 = pb%v(n, k)
+          vbar = 0.5_dp * (v1 + v2)
+          vt = vbar * FPS_PER_KT
+          vt3 = vt**3
+          inv_vt = 1.0_dp / vt
+          dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+          decel = v1 > v2
+          decd = merge(1.0_dp, 0.0_dp, decel)
+          if (turboprop) then
+            do m = 1, mtop
+              wmn = w(m, n, k)
+              gs = vbar - hwbar(m, i)
+              t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
+              b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
+                + k15 * wmn * (dke + dh(m, i))
+              burn(m, n) = max(b, idle * t)                                   ! F-14
+              tmax(m) = ffmax(m, i) * t
+            end do
+          else
+            do m = 1, mtop
+              wmn = w(m, n, k)
+              gs = vbar - hwbar(m, i)
+              t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
+              fn = pb%ac(1) * rs(m, i) * vt**2 / 2.0_dp + 2.0_dp * pb%ac(2) * wmn**2 * inv_rs(m, i) * inv_vt**2 &
+                + wmn * (dke + dh(m, i)) / (t * vt)
+              b = burn_from_thrust(pb%engine, pb%ac, t, vt, fn, h1, pb%h(m, k), e17(m, i))
+              burn(m, n) = max(b, idle * t)                                   ! F-14
+              tmax(m) = ffmax(m, i) * t
+            end do
+          end if
+          ! 2a(2), (3), (5) and the ground speed as 0/1 factors (double lanes vectorise).
+          do m = 1, mtop
+            okd = merge(1.0_dp, 0.0_dp, vbar - hwbar(m, i) > 0.0_dp) * wok(m, n) &   ! 2a(5)
+              * (1.0_dp - desc(m, i) * (1.0_dp - altd(m, n))) &                     ! 2a(2), F-16
+              * (1.0_dp - decd * (1.0_dp - veld(m, n)))                             ! 2a(3), F-16
+            nevacc(m) = nevacc(m) + okd
+            okd = okd * merge(0.0_dp, 1.0_dp, burn(m, n) > tmax(m))                 ! 2a(1)
+            burn(m, n) = merge(burn(m, n), B_FORBIDDEN, okd > 0.5_dp)               ! 2b, 2c
+            cand(m) = burn(m, n) + w(m, n, k)                                       ! 2d
           end do
+          do m = mtop + 1, nm
+            burn(m, n) = B_FORBIDDEN
+            cand(m) = B_FORBIDDEN + w(m, n, k)
+          end do
+          ! The column's minimum (eight lanes at a time: minval's NaN care serialises it; the
+          ! candidates are never NaN) and the first m that reaches it.
+          acc = huge(1.0_dp)
+          m8 = nm - mod(nm, 8)
+          do m = 1, m8, 8
+            acc = min(acc, cand(m:m + 7))
+          end do
+          do m = m8 + 1, nm
+            acc(1) = min(acc(1), cand(m))
+          end do
+          cmin(n) = minval(acc)
+          mfirst(n) = findloc(cand, cmin(n), dim=1)
+          if (diagnose) then
+            ! The first constraint of 2a that forbids each move, in the order of the text.
+            do m = 1, nm
+              c = 0
+              if (w(m, n, k) > W_UNREACHABLE) then
+                c = CUT_UNREACHABLE
+              else if (h1 > pb%h(m, k) .and. altf(m, n) == 0) then
+                c = CUT_DESCENT
+              else if (decel .and. velf(m, n) == 0) then
+                c = CUT_DECELERATION
+              else if (m > mtop) then
+                c = CUT_GRADIENT
+              else if (.not. (vbar - hwbar(m, i) > 0.0_dp)) then
+                c = CUT_GROUND_SPEED
+              else if (burn(m, n) >= B_FORBIDDEN) then
+                c = CUT_MAX_FLOW
+              end if
+              if (c > 0) cuts(c) = cuts(c) + 1
+            end do
+          end if
+        end do
+        evals = evals + nint(sum(nevacc), i8)
+        ! 2d: the minimum, the first in the order m outer, n inner (the smallest m, then n).
+        best = minval(cmin)
+        mb = nm + 1
+        nb = 1
+        do n = 1, nn
+          if (cmin(n) == best .and. mfirst(n) < mb) then
+            mb = mfirst(n)
+            nb = n
+          end if
         end do
         ! 2d: keep the constant altitude/velocity move when the best burn differs from its
         ! burn by less than 2% (FIDELITY F-17).
-        if (const_ok .and. (mb /= i .or. nb /= j) .and. bbest < B_FORBIDDEN) then
-          if (abs(bbest - bconst) < pb%two_percent * bconst) then
+        if ((mb /= i .or. nb /= j) .and. burn(i, j) < B_FORBIDDEN .and. burn(mb, nb) < B_FORBIDDEN) then
+          if (abs(burn(mb, nb) - burn(i, j)) < pb%two_percent * burn(i, j)) then
             mb = i
             nb = j
-            best = bconst + w(i, j, k)
+            best = burn(i, j) + w(i, j, k)
             n2pct = n2pct + 1
           end if
         end if
         w(i, j, k - 1) = best
         iop(i, j, k - 1) = pack_iop(mb, nb)
         ! 2e: ALT = 0 if climbing, VEL = 0 if accelerating; otherwise the successor's flags.
-        alt = iflag(mb, nb, k) / 10
-        vel = mod(iflag(mb, nb, k), 10)
+        alt = altf(mb, nb)
+        vel = velf(mb, nb)
         if (pb%h(mb, k) > h1) alt = 0
         if (pb%v(nb, k) > v1) vel = 0
         iflag(i, j, k - 1) = pack_iflag(alt, vel)
@@ -317,15 +418,16 @@ contains
     end do
   end subroutine generic_segment
 
-  !> Steps 1 to 3: backward from the arrival weight W(1,1,P) to W(1,1,1).
+  !> Steps 1 to 3: backward from the arrival weight W(1,1,P) to W(1,1,1). With diagnose,
   !> cuts(:,k) counts the moves forbidden from stage k, by reason.
-  pure subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, cuts)
+  pure subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, diagnose, cuts)
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: landing_weight
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
     integer(i8), intent(out) :: evals
     integer, intent(out) :: n2pct
+    logical, intent(in) :: diagnose
     integer, intent(out) :: cuts(:, :)
     integer :: k
     evals = 0
@@ -338,9 +440,10 @@ contains
     iflag(1, 1, pb%p) = pack_iflag(1, 1)
     call initial_segment(pb, w, iop, iflag, evals, cuts(:, pb%p - 1))
     do k = pb%p - 1, 2, -1
-      call generic_segment(pb, k, w, iop, iflag, evals, n2pct, cuts(:, k - 1))
+      call generic_segment(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1))
     end do
   end subroutine run_dynamic_program
+
 
   !> Which constraints cut the last paths: at the distance node nearest the arrival from
   !> which no node can reach the arrival, the moves forbidden by each reason.

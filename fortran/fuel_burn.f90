@@ -9,8 +9,8 @@ module fp_fuel_burn
   implicit none
   private
 
-  public :: drag_multiplier_r1, drag_multiplier_r2, thrust_fn, burn_turboprop, burn_piston, &
-    burn_turbojet, segment_burn, max_fuel_flow, idle_fuel_flow
+  public :: drag_multiplier_r1, drag_multiplier_r2, thrust_fn, turboprop_form, piston_form, &
+    turbojet_form, burn_from_thrust, segment_burn, max_fuel_flow, idle_fuel_flow
 
 contains
 
@@ -51,59 +51,65 @@ contains
       + w / (t * vt) * (h2 - h1)
   end function thrust_fn
 
-  !> Figure 2-1/A-4/A-5 (A-20): B = K15 T V_T F_n + K16 T exp(K17 h), h the mean altitude.
-  pure real(dp) function burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
-    real(dp), intent(in) :: ac(NAC)
-    real(dp) :: vt
-    vt = 0.5_dp * (v1 + v2) * fps_per_kt
-    burn_turboprop = ac(15) * t * vt * thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g) &
-      + ac(16) * t * exp(ac(17) * 0.5_dp * (h1 + h2))
-  end function burn_turboprop
+  !> Figure 2-1/A-4/A-5 (A-20): B = K15 T V_T F_n + K16 T exp(K17 h), h the mean altitude
+  !> (FIDELITY F-25); e17 = exp(K17 (h1 + h2)/2), which depends on the altitudes alone.
+  elemental real(dp) function turboprop_form(k15, k16, t, vt, fn, e17)
+    real(dp), intent(in) :: k15, k16, t, vt, fn, e17
+    turboprop_form = k15 * t * vt * fn + k16 * t * e17
+  end function turboprop_form
 
   !> Figure A-6/A-7 (A-28): the lean and rich fuel flows blended by
-  !> delta = exp(K15 (1/T) [|h2 - h1| + (h2 - h1)]), which is 1 unless climbing.
-  pure real(dp) function burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
+  !> delta = exp(K15 (1/T) [|h2 - h1| + (h2 - h1)]), which is 1 unless climbing (F-26).
+  pure real(dp) function piston_form(ac, t, vt, fn, dh)
     real(dp), intent(in) :: ac(NAC)
-    real(dp) :: vt, fn, delta
-    vt = 0.5_dp * (v1 + v2) * fps_per_kt
-    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
-    delta = exp(ac(15) / t * (abs(h2 - h1) + (h2 - h1)))
-    burn_piston = delta * t * (ac(16) * vt * fn + ac(17)) &
+    real(dp), intent(in) :: t, vt, fn, dh
+    real(dp) :: delta
+    delta = 1.0_dp
+    if (dh > 0.0_dp) delta = exp(ac(15) / t * (abs(dh) + dh))
+    piston_form = delta * t * (ac(16) * vt * fn + ac(17)) &
       + t * (1.0_dp - delta) * (ac(18) * vt**2 * fn**2 + ac(19) * vt * fn + ac(20))
-  end function burn_piston
+  end function piston_form
 
   !> Figure A-1/A-3 (A-10, A-11): B = T V_T F_n / (V_T A) + T LAM1, with
   !> A = K10 exp(K11 V_T) + K12 (h1^2 + h1 h2 + h2^2)/3 + K13 (h1 + h2)/2 + K14 (A-6, A-7)
   !> and LAM1 = K8 F_n + K9 when F_n reaches K7, else 0.
-  pure real(dp) function burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
-    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
+  pure real(dp) function turbojet_form(ac, t, vt, fn, h1, h2)
     real(dp), intent(in) :: ac(NAC)
-    real(dp) :: vt, fn, a, lam1
-    vt = 0.5_dp * (v1 + v2) * fps_per_kt
-    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
+    real(dp), intent(in) :: t, vt, fn, h1, h2
+    real(dp) :: a, lam1
     a = ac(10) * exp(ac(11) * vt) + ac(12) * (h1**2 + h1 * h2 + h2**2) / 3.0_dp &
       + ac(13) * (h1 + h2) / 2.0_dp + ac(14)
     lam1 = 0.0_dp
     if (fn >= ac(7)) lam1 = ac(8) * fn + ac(9)
-    burn_turbojet = t * vt * fn / (vt * a) + t * lam1
-  end function burn_turbojet
+    turbojet_form = t * vt * fn / (vt * a) + t * lam1
+  end function turbojet_form
 
-  !> The burn of one segment by the aircraft's engine form.
+  !> The burn from the thrust F_n by the aircraft's engine form.
+  pure real(dp) function burn_from_thrust(engine, ac, t, vt, fn, h1, h2, e17)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(NAC)
+    real(dp), intent(in) :: t, vt, fn, h1, h2, e17
+    select case (engine)
+    case (ENGINE_TURBOJET)
+      burn_from_thrust = turbojet_form(ac, t, vt, fn, h1, h2)
+    case (ENGINE_PISTON)
+      burn_from_thrust = piston_form(ac, t, vt, fn, h2 - h1)
+    case default
+      burn_from_thrust = turboprop_form(ac(15), ac(16), t, vt, fn, e17)
+    end select
+  end function burn_from_thrust
+
+  !> The burn of one segment: F_n (thrust_fn), then the engine's form.
   pure real(dp) function segment_burn(engine, h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, &
       ke_fps_per_kt, ke_g)
     integer, intent(in) :: engine
     real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(in) :: ac(NAC)
-    select case (engine)
-    case (ENGINE_TURBOJET)
-      segment_burn = burn_turbojet(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
-    case (ENGINE_PISTON)
-      segment_burn = burn_piston(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
-    case default
-      segment_burn = burn_turboprop(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
-    end select
+    real(dp) :: fn, e17
+    fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
+    e17 = 0.0_dp
+    if (engine == ENGINE_TURBOPROP) e17 = exp(ac(17) * 0.5_dp * (h1 + h2))
+    segment_burn = burn_from_thrust(engine, ac, t, 0.5_dp * (v1 + v2) * fps_per_kt, fn, h1, h2, e17)
   end function segment_burn
 
   !> Table 2-1's performance limit: maximum fuel flow A1 h^4 + A2 h^3 + A3 h^2 + A4 h + A5
