@@ -253,7 +253,7 @@ contains
     real(dp) :: a1, a2, k15, acc(8)
     real(dp), allocatable :: dh(:, :), slant(:, :), rs(:, :), inv_rs(:, :), hwbar(:, :), e16(:, :)
     real(dp), allocatable :: e17(:, :), ffmax(:, :), cand(:), burn(:, :), tmax(:), cmin(:)
-    integer, allocatable :: mtops(:), mfirst(:), altf(:, :), velf(:, :)
+    integer, allocatable :: mtops(:), altf(:, :), velf(:, :)
     real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :), nevacc(:)
     logical :: decel, turboprop
 
@@ -273,7 +273,7 @@ contains
     a2 = 2.0_dp * pb%ac(15) * pb%ac(2)
     allocate (dh(nm, ilast), slant(nm, ilast), rs(nm, ilast), inv_rs(nm, ilast), hwbar(nm, ilast), &
       e16(nm, ilast), e17(nm, ilast), ffmax(nm, ilast), mtops(ilast), cand(nm), burn(nm, nn), &
-      altf(nm, nn), velf(nm, nn), tmax(nm), cmin(nn), mfirst(nn))
+      altf(nm, nn), velf(nm, nn), tmax(nm), cmin(nn))
     do i = 1, ilast
       h1 = pb%h(i, k - 1)
       mtops(i) = 0
@@ -363,7 +363,6 @@ contains
             acc(1) = min(acc(1), cand(m))
           end do
           cmin(n) = minval(acc)
-          mfirst(n) = findloc(cand, cmin(n), dim=1)
           if (diagnose) then
             ! The first constraint of 2a that forbids each move, in the order of the text.
             do m = 1, nm
@@ -391,9 +390,12 @@ contains
         mb = nm + 1
         nb = 1
         do n = 1, nn
-          if (cmin(n) == best .and. mfirst(n) < mb) then
-            mb = mfirst(n)
-            nb = n
+          if (cmin(n) == best) then
+            m = findloc(burn(:, n) + w(:, n, k), best, dim=1)
+            if (m < mb) then
+              mb = m
+              nb = n
+            end if
           end if
         end do
         ! 2d: keep the constant altitude/velocity move when the best burn differs from its
