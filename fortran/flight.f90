@@ -146,8 +146,7 @@ contains
       return
     end if
     if (.not. strictly_increasing(wp_dist)) then
-      call set_error(status, message, FP_ERR_ORDER, 'waypoints.distance: distances must be strictly increasing')
-      return
+      call not_increasing('waypoints.distance', wp_dist); return
     end if
 
     ! Section 4.2: altitude and velocity nodes, given or spread.
@@ -156,10 +155,11 @@ contains
         call finite_at('nodes.altitude', k, '', alt_nodes(k)); if (status /= FP_OK) return
       end do
       if (.not. strictly_increasing(alt_nodes)) then
-        call set_error(status, message, FP_ERR_ORDER, 'nodes.altitude: nodes must be strictly increasing'); return
+        call not_increasing('nodes.altitude', alt_nodes); return
       end if
       if (alt_nodes(m) > ceiling) then
-        call set_error(status, message, FP_ERR_VALUE, 'nodes.altitude: a node above the service ceiling'); return
+        call set_error(status, message, FP_ERR_VALUE, 'nodes.altitude: '//real_text(alt_nodes(m))// &
+          ' ft above the service ceiling '//real_text(ceiling)//' ft'); return
       end if
     else
       if (.not. (ceiling > min(dep_alt, arr_alt))) then
@@ -172,14 +172,15 @@ contains
         call finite_at('nodes.velocity', k, '', vel_nodes(k)); if (status /= FP_OK) return
       end do
       if (.not. strictly_increasing(vel_nodes)) then
-        call set_error(status, message, FP_ERR_ORDER, 'nodes.velocity: nodes must be strictly increasing'); return
+        call not_increasing('nodes.velocity', vel_nodes); return
       end if
       do k = 1, n
         call speed_ok('nodes.velocity', vel_nodes(k)); if (status /= FP_OK) return
       end do
     else
       if (.not. (ac(IX_VNE) > min(dep_vel, arr_vel))) then
-        call set_error(status, message, FP_ERR_VALUE, 'departure.velocity: not below VNE'); return
+        call set_error(status, message, FP_ERR_VALUE, 'departure.velocity: '//real_text(min(dep_vel, arr_vel))// &
+          ' kt not below VNE = '//real_text(ac(IX_VNE))//' kt'); return
       end if
       call spread_nodes(min(dep_vel, arr_vel), ac(IX_VNE), vel_nodes)
     end if
@@ -227,6 +228,20 @@ contains
     call prepare_nodes(pb, status, message)
 
   contains
+
+    !> The first element not above the one before it, named with its value.
+    subroutine not_increasing(field, x)
+      character(len=*), intent(in) :: field
+      real(dp), intent(in) :: x(:)
+      integer :: i, ios
+      do i = 2, size(x)
+        if (.not. (x(i) > x(i - 1))) exit
+      end do
+      i = min(i, size(x))
+      write (message, '(a,a,i0,a,a,a,a,a)', iostat=ios) field, '[', i - 1, '] = ', real_text(x(i)), &
+        ' is not above the one before it (', real_text(x(i - 1)), '): must be strictly increasing'
+      status = FP_ERR_ORDER
+    end subroutine not_increasing
 
     subroutine finite(field, x)
       character(len=*), intent(in) :: field
