@@ -6,7 +6,7 @@ module fp_flight
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
     FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
-  use fp_weather, only: NCOEF, fit_waypoint, interpolate_coefficients
+  use fp_weather, only: NCOEF, fit_waypoints, interpolate_coefficients
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
   use fp_dynamic_program, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode
   implicit none
@@ -39,7 +39,7 @@ contains
     type(problem), intent(out) :: pb
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    integer :: m, n, p, nwp, nwx, k, w, first
+    integer :: m, n, p, nwp, nwx, k, w
     real(dp), allocatable :: wpcoef(:, :)
     integer, allocatable :: wp_before(:)
     logical, allocatable :: is_wp(:)
@@ -188,14 +188,8 @@ contains
     ! Section 4.2: distance nodes, and Section 3.3: the weather at each.
     allocate (wp_before(p), is_wp(p), wpcoef(NCOEF, nwp))
     call insert_distance_nodes(wp_dist, dist_nodes, wp_before, is_wp)
-    first = 1
-    do w = 1, nwp
-      call fit_waypoint(wp_variation(w), wx_alt(first:first + wx_count(w) - 1), &
-        wx_dir(first:first + wx_count(w) - 1), wx_speed(first:first + wx_count(w) - 1), &
-        wx_temp(first:first + wx_count(w) - 1), wpcoef(:, w), status, message)
-      if (status /= FP_OK) return
-      first = first + wx_count(w)
-    end do
+    call fit_waypoints(wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, wpcoef, status, message)
+    if (status /= FP_OK) return
 
     pb%engine = engine
     pb%mode = mode

@@ -7,7 +7,7 @@ module fp_route_weather
   use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_ORDER, FP_ERR_VALUE, set_error
   use fp_aircraft, only: NAC
-  use fp_weather, only: NCOEF, fit_waypoint, interpolate_coefficients
+  use fp_weather, only: NCOEF, fit_waypoints, interpolate_coefficients
   use fp_matrix, only: strictly_increasing
   use fp_dynamic_program, only: problem, apply_mode
   implicit none
@@ -31,7 +31,7 @@ contains
     type(problem), intent(out) :: pb
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    integer :: nwp, p, k, w, first
+    integer :: nwp, p, k, w
     integer :: wp_before(size(d))
     real(dp) :: wpcoef(NCOEF, size(wp_dist))
 
@@ -46,14 +46,8 @@ contains
       call set_error(status, message, FP_ERR_VALUE, 'route distances: must run from the departure to the arrival'); return
     end if
 
-    first = 1
-    do w = 1, nwp
-      call fit_waypoint(wp_variation(w), wx_alt(first:first + wx_count(w) - 1), &
-        wx_dir(first:first + wx_count(w) - 1), wx_speed(first:first + wx_count(w) - 1), &
-        wx_temp(first:first + wx_count(w) - 1), wpcoef(:, w), status, message)
-      if (status /= FP_OK) return
-      first = first + wx_count(w)
-    end do
+    call fit_waypoints(wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, wpcoef, status, message)
+    if (status /= FP_OK) return
 
     pb%engine = engine
     pb%mode = mode

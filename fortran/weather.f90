@@ -10,7 +10,7 @@ module fp_weather
 
   integer, parameter, public :: NCOEF = 6
 
-  public :: fit_waypoint, headwind, temperature_at, interpolate_coefficients
+  public :: fit_waypoint, fit_waypoints, headwind, temperature_at, interpolate_coefficients
 
 contains
 
@@ -38,6 +38,29 @@ contains
     call line(alt, we, c(3), c(4))
     call line(alt, temp, c(5), c(6))
   end subroutine fit_waypoint
+
+  !> fit_waypoint for every waypoint w, whose wx_count(w) weather rows follow those of w - 1
+  !> in wx_alt, wx_dir, wx_speed, wx_temp; coef(:, w) gets its C1..C6.
+  pure subroutine fit_waypoints(variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, coef, &
+      status, message)
+    real(dp), intent(in) :: variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(out) :: coef(:, :)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: w, first, last
+    first = 1
+    status = FP_OK
+    message = ''
+    do w = 1, size(variation)
+      last = first + wx_count(w) - 1
+      call fit_waypoint(variation(w), wx_alt(first:last), wx_dir(first:last), wx_speed(first:last), &
+        wx_temp(first:last), coef(:, w), status, message)
+      if (status /= FP_OK) return
+      first = last + 1
+    end do
+  end subroutine fit_waypoints
 
   !> Least-squares line y = a + b x; a constant when x does not vary.
   pure subroutine line(x, y, a, b)
