@@ -45,8 +45,14 @@ facade = files('fortran/api.f90')
 kind_map = files('tools/kind_map')
 generate = files('tools/generate_wrappers.py')
 
+core_deps = []
+if get_option('openmp')
+  core_deps += dependency('openmp', language: 'fortran')
+endif
+
 core_lib = static_library('fuelplan_core', core_sources,
   fortran_args: fortran_args,
+  dependencies: core_deps,
   pic: true,
 )
 
@@ -70,7 +76,7 @@ py.extension_module('_core',
   include_directories: np_inc,
   link_with: core_lib,
   fortran_args: fortran_args,
-  dependencies: py_dep,
+  dependencies: [py_dep] + core_deps,
   install: true,
   subdir: 'fuelplan',
 )

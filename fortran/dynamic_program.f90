@@ -238,7 +238,7 @@ contains
   !> turboprop, Figure 2-1 multiplied out: with D = K1 q/2 + 2 K2 W^2/q (q = rho S V_T^2),
   !>   B = T (K15 V_T D + K16 e^(K17 h)) + K15 W (dKE + dh),  dKE = (V_T2^2 - V_T1^2)/(2g),
   !> which needs one division a move; other engine forms go through burn_from_thrust.
-  pure subroutine generic_segment(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts)
+  subroutine generic_segment(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts)
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
     real(dp), intent(inout) :: w(:, :, :)
@@ -247,15 +247,14 @@ contains
     integer, intent(inout) :: n2pct
     logical, intent(in) :: diagnose
     integer, intent(inout) :: cuts(NCUT)
-    integer :: i, j, m, n, ilast, jlast, mb, nb, alt, vel, nm, nn, c, mtop, m8
-    real(dp) :: okd, decd
-    real(dp) :: dist, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, best, idle, fn
-    real(dp) :: a1, a2, k15, acc(8)
+    integer :: i, j, m, ilast, jlast, nm, nn, fired, cutl(NCUT)
+    integer(i8) :: nev
+    real(dp) :: dist, h1, idle, a1, a2, k15
     real(dp), allocatable :: dh(:, :), slant(:, :), rs(:, :), inv_rs(:, :), hwbar(:, :), e16(:, :)
-    real(dp), allocatable :: e17(:, :), ffmax(:, :), cand(:), burn(:, :), tmax(:), cmin(:)
+    real(dp), allocatable :: e17(:, :), ffmax(:, :)
     integer, allocatable :: mtops(:), altf(:, :), velf(:, :)
-    real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :), nevacc(:)
-    logical :: decel, turboprop
+    real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :)
+    logical :: turboprop
 
     nm = pb%m
     nn = pb%n
@@ -272,8 +271,7 @@ contains
     a1 = pb%ac(15) * pb%ac(1) / 2.0_dp
     a2 = 2.0_dp * pb%ac(15) * pb%ac(2)
     allocate (dh(nm, ilast), slant(nm, ilast), rs(nm, ilast), inv_rs(nm, ilast), hwbar(nm, ilast), &
-      e16(nm, ilast), e17(nm, ilast), ffmax(nm, ilast), mtops(ilast), cand(nm), burn(nm, nn), &
-      altf(nm, nn), velf(nm, nn), tmax(nm), cmin(nn))
+      e16(nm, ilast), e17(nm, ilast), ffmax(nm, ilast), mtops(ilast), altf(nm, nn), velf(nm, nn))
     do i = 1, ilast
       h1 = pb%h(i, k - 1)
       mtops(i) = 0
@@ -293,7 +291,7 @@ contains
     end do
     altf = iflag(:, :, k) / 10
     velf = mod(iflag(:, :, k), 10)
-    allocate (wok(nm, nn), altd(nm, nn), veld(nm, nn), desc(nm, ilast), nevacc(nm))
+    allocate (wok(nm, nn), altd(nm, nn), veld(nm, nn), desc(nm, ilast))
     wok = merge(1.0_dp, 0.0_dp, w(:, :, k) <= W_UNREACHABLE)
     altd = real(altf, dp)
     veld = real(velf, dp)
@@ -301,128 +299,154 @@ contains
       desc(:, i) = merge(1.0_dp, 0.0_dp, pb%h(i, k - 1) > pb%h(:, k))
     end do
 
+    ! The states of a stage are independent: with an OpenMP build (meson -Dopenmp=true) they
+    ! are shared out among the threads; the counts are sums, so the results are identical.
+    !$omp parallel do collapse(2) schedule(dynamic, 4) default(shared) private(i, j, nev, fired, cutl) &
+    !$omp reduction(+:evals, n2pct, cuts)
     do j = 1, jlast
-      v1 = pb%v(j, k - 1)
       do i = 1, ilast
-        h1 = pb%h(i, k - 1)
-        mtop = mtops(i)
-        nevacc = 0.0_dp
-        do n = 1, nn
-          v2 = pb%v(n, k)
-          vbar = 0.5_dp * (v1 + v2)
-          vt = vbar * FPS_PER_KT
-          vt3 = vt**3
-          inv_vt = 1.0_dp / vt
-          dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
-          decel = v1 > v2
-          decd = merge(1.0_dp, 0.0_dp, decel)
-          if (turboprop) then
-            do m = 1, mtop
-              wmn = w(m, n, k)
-              gs = vbar - hwbar(m, i)
-              t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
-              b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
-                + k15 * wmn * (dke + dh(m, i))
-              burn(m, n) = max(b, idle * t)                                   ! F-14
-              tmax(m) = ffmax(m, i) * t
-            end do
-          else
-            do m = 1, mtop
-              wmn = w(m, n, k)
-              gs = vbar - hwbar(m, i)
-              t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
-              fn = pb%ac(1) * rs(m, i) * vt**2 / 2.0_dp + 2.0_dp * pb%ac(2) * wmn**2 * inv_rs(m, i) * inv_vt**2 &
-                + wmn * (dke + dh(m, i)) / (t * vt)
-              b = burn_from_thrust(pb%engine, pb%ac, t, vt, fn, h1, pb%h(m, k), e17(m, i))
-              burn(m, n) = max(b, idle * t)                                   ! F-14
-              tmax(m) = ffmax(m, i) * t
-            end do
-          end if
-          ! 2a(2), (3), (5) and the ground speed as 0/1 factors (double lanes vectorise).
-          do m = 1, mtop
-            okd = merge(1.0_dp, 0.0_dp, vbar - hwbar(m, i) > 0.0_dp) * wok(m, n) &   ! 2a(5)
-              * (1.0_dp - desc(m, i) * (1.0_dp - altd(m, n))) &                     ! 2a(2), F-16
-              * (1.0_dp - decd * (1.0_dp - veld(m, n)))                             ! 2a(3), F-16
-            nevacc(m) = nevacc(m) + okd
-            okd = okd * merge(0.0_dp, 1.0_dp, burn(m, n) > tmax(m))                 ! 2a(1)
-            burn(m, n) = merge(burn(m, n), B_FORBIDDEN, okd > 0.5_dp)               ! 2b, 2c
-            cand(m) = burn(m, n) + w(m, n, k)                                       ! 2d
-          end do
-          do m = mtop + 1, nm
-            burn(m, n) = B_FORBIDDEN
-            cand(m) = B_FORBIDDEN + w(m, n, k)
-          end do
-          ! The column's minimum (eight lanes at a time: minval's NaN care serialises it; the
-          ! candidates are never NaN) and the first m that reaches it.
-          acc = huge(1.0_dp)
-          m8 = nm - mod(nm, 8)
-          do m = 1, m8, 8
-            acc = min(acc, cand(m:m + 7))
-          end do
-          do m = m8 + 1, nm
-            acc(1) = min(acc(1), cand(m))
-          end do
-          cmin(n) = minval(acc)
-          if (diagnose) then
-            ! The first constraint of 2a that forbids each move, in the order of the text.
-            do m = 1, nm
-              c = 0
-              if (w(m, n, k) > W_UNREACHABLE) then
-                c = CUT_UNREACHABLE
-              else if (h1 > pb%h(m, k) .and. altf(m, n) == 0) then
-                c = CUT_DESCENT
-              else if (decel .and. velf(m, n) == 0) then
-                c = CUT_DECELERATION
-              else if (m > mtop) then
-                c = CUT_GRADIENT
-              else if (.not. (vbar - hwbar(m, i) > 0.0_dp)) then
-                c = CUT_GROUND_SPEED
-              else if (burn(m, n) >= B_FORBIDDEN) then
-                c = CUT_MAX_FLOW
-              end if
-              if (c > 0) cuts(c) = cuts(c) + 1
-            end do
-          end if
-        end do
-        evals = evals + nint(sum(nevacc), i8)
-        ! 2d: the minimum, the first in the order m outer, n inner (the smallest m, then n).
-        best = minval(cmin)
-        mb = nm + 1
-        nb = 1
-        do n = 1, nn
-          if (cmin(n) == best) then
-            m = findloc(burn(:, n) + w(:, n, k), best, dim=1)
-            if (m < mb) then
-              mb = m
-              nb = n
-            end if
-          end if
-        end do
-        ! 2d: keep the constant altitude/velocity move when the best burn differs from its
-        ! burn by less than 2% (FIDELITY F-17).
-        if ((mb /= i .or. nb /= j) .and. burn(i, j) < B_FORBIDDEN .and. burn(mb, nb) < B_FORBIDDEN) then
-          if (abs(burn(mb, nb) - burn(i, j)) < pb%two_percent * burn(i, j)) then
-            mb = i
-            nb = j
-            best = burn(i, j) + w(i, j, k)
-            n2pct = n2pct + 1
-          end if
-        end if
-        w(i, j, k - 1) = best
-        iop(i, j, k - 1) = pack_iop(mb, nb)
-        ! 2e: ALT = 0 if climbing, VEL = 0 if accelerating; otherwise the successor's flags.
-        alt = altf(mb, nb)
-        vel = velf(mb, nb)
-        if (pb%h(mb, k) > h1) alt = 0
-        if (pb%v(nb, k) > v1) vel = 0
-        iflag(i, j, k - 1) = pack_iflag(alt, vel)
+        call solve_state(i, j, nev, fired, cutl)
+        evals = evals + nev
+        n2pct = n2pct + fired
+        cuts = cuts + cutl
       end do
     end do
+    !$omp end parallel do
+
+  contains
+
+    !> Step 2a-2e for the state (i,j,k-1).
+    subroutine solve_state(i, j, nev, fired, cutl)
+      integer, intent(in) :: i, j
+      integer(i8), intent(out) :: nev
+      integer, intent(out) :: fired
+      integer, intent(out) :: cutl(NCUT)
+      integer :: m, n, mb, nb, alt, vel, c, mtop, m8
+      real(dp) :: okd, decd, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, best, fn, acc(8)
+      real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
+      logical :: decel
+      allocate (cand(nm), burn(nm, nn), tmax(nm), cmin(nn), nevacc(nm))
+      fired = 0
+      cutl = 0
+      v1 = pb%v(j, k - 1)
+      h1 = pb%h(i, k - 1)
+      mtop = mtops(i)
+      nevacc = 0.0_dp
+      do n = 1, nn
+        v2 = pb%v(n, k)
+        vbar = 0.5_dp * (v1 + v2)
+        vt = vbar * FPS_PER_KT
+        vt3 = vt**3
+        inv_vt = 1.0_dp / vt
+        dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+        decel = v1 > v2
+        decd = merge(1.0_dp, 0.0_dp, decel)
+        if (turboprop) then
+          do m = 1, mtop
+            wmn = w(m, n, k)
+            gs = vbar - hwbar(m, i)
+            t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
+            b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
+              + k15 * wmn * (dke + dh(m, i))
+            burn(m, n) = max(b, idle * t)                                   ! F-14
+            tmax(m) = ffmax(m, i) * t
+          end do
+        else
+          do m = 1, mtop
+            wmn = w(m, n, k)
+            gs = vbar - hwbar(m, i)
+            t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
+            fn = pb%ac(1) * rs(m, i) * vt**2 / 2.0_dp + 2.0_dp * pb%ac(2) * wmn**2 * inv_rs(m, i) * inv_vt**2 &
+              + wmn * (dke + dh(m, i)) / (t * vt)
+            b = burn_from_thrust(pb%engine, pb%ac, t, vt, fn, h1, pb%h(m, k), e17(m, i))
+            burn(m, n) = max(b, idle * t)                                   ! F-14
+            tmax(m) = ffmax(m, i) * t
+          end do
+        end if
+        ! 2a(2), (3), (5) and the ground speed as 0/1 factors (double lanes vectorise).
+        do m = 1, mtop
+          okd = merge(1.0_dp, 0.0_dp, vbar - hwbar(m, i) > 0.0_dp) * wok(m, n) &   ! 2a(5)
+            * (1.0_dp - desc(m, i) * (1.0_dp - altd(m, n))) &                     ! 2a(2), F-16
+            * (1.0_dp - decd * (1.0_dp - veld(m, n)))                             ! 2a(3), F-16
+          nevacc(m) = nevacc(m) + okd
+          okd = okd * merge(0.0_dp, 1.0_dp, burn(m, n) > tmax(m))                 ! 2a(1)
+          burn(m, n) = merge(burn(m, n), B_FORBIDDEN, okd > 0.5_dp)               ! 2b, 2c
+          cand(m) = burn(m, n) + w(m, n, k)                                       ! 2d
+        end do
+        do m = mtop + 1, nm
+          burn(m, n) = B_FORBIDDEN
+          cand(m) = B_FORBIDDEN + w(m, n, k)
+        end do
+        ! The column's minimum (eight lanes at a time: minval's NaN care serialises it; the
+        ! candidates are never NaN) and the first m that reaches it.
+        acc = huge(1.0_dp)
+        m8 = nm - mod(nm, 8)
+        do m = 1, m8, 8
+          acc = min(acc, cand(m:m + 7))
+        end do
+        do m = m8 + 1, nm
+          acc(1) = min(acc(1), cand(m))
+        end do
+        cmin(n) = minval(acc)
+        if (diagnose) then
+          ! The first constraint of 2a that forbids each move, in the order of the text.
+          do m = 1, nm
+            c = 0
+            if (w(m, n, k) > W_UNREACHABLE) then
+              c = CUT_UNREACHABLE
+            else if (h1 > pb%h(m, k) .and. altf(m, n) == 0) then
+              c = CUT_DESCENT
+            else if (decel .and. velf(m, n) == 0) then
+              c = CUT_DECELERATION
+            else if (m > mtop) then
+              c = CUT_GRADIENT
+            else if (.not. (vbar - hwbar(m, i) > 0.0_dp)) then
+              c = CUT_GROUND_SPEED
+            else if (burn(m, n) >= B_FORBIDDEN) then
+              c = CUT_MAX_FLOW
+            end if
+            if (c > 0) cutl(c) = cutl(c) + 1
+          end do
+        end if
+      end do
+      nev = nint(sum(nevacc), i8)
+      ! 2d: the minimum, the first in the order m outer, n inner (the smallest m, then n).
+      best = minval(cmin)
+      mb = nm + 1
+      nb = 1
+      do n = 1, nn
+        if (cmin(n) == best) then
+          m = findloc(burn(:, n) + w(:, n, k), best, dim=1)
+          if (m < mb) then
+            mb = m
+            nb = n
+          end if
+        end if
+      end do
+      ! 2d: keep the constant altitude/velocity move when the best burn differs from its
+      ! burn by less than 2% (FIDELITY F-17).
+      if ((mb /= i .or. nb /= j) .and. burn(i, j) < B_FORBIDDEN .and. burn(mb, nb) < B_FORBIDDEN) then
+        if (abs(burn(mb, nb) - burn(i, j)) < pb%two_percent * burn(i, j)) then
+          mb = i
+          nb = j
+          best = burn(i, j) + w(i, j, k)
+          fired = 1
+        end if
+      end if
+      w(i, j, k - 1) = best
+      iop(i, j, k - 1) = pack_iop(mb, nb)
+      ! 2e: ALT = 0 if climbing, VEL = 0 if accelerating; otherwise the successor's flags.
+      alt = altf(mb, nb)
+      vel = velf(mb, nb)
+      if (pb%h(mb, k) > h1) alt = 0
+      if (pb%v(nb, k) > v1) vel = 0
+      iflag(i, j, k - 1) = pack_iflag(alt, vel)
+    end subroutine solve_state
   end subroutine generic_segment
 
   !> Steps 1 to 3: backward from the arrival weight W(1,1,P) to W(1,1,1). With diagnose,
   !> cuts(:,k) counts the moves forbidden from stage k, by reason.
-  pure subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, diagnose, cuts)
+  subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, diagnose, cuts)
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: landing_weight
     real(dp), intent(inout) :: w(:, :, :)
