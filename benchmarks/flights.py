@@ -53,3 +53,16 @@ def synthetic(m: int, n: int, p: int, *, distance: float = 1600.0, waypoints: in
                   departure_altitude=5000.0, departure_velocity=135.0, arrival_altitude=5000.0,
                   arrival_velocity=135.0, landing_weight=11000.0, altitude_nodes=m,
                   velocity_nodes=n, distance_nodes=p, waypoints=tuple(wps), mode=mode)
+
+
+def jet_stream(mode: str = "report") -> Flight:
+    """A 600 nmi flight east into a 240 kt jet stream at 30,000 ft: the headwind reaches the
+    true airspeed of the slower nodes aloft, so moves are cut by ground speed."""
+    weather = (Weather(10000.0, 90.0, 60.0, 23.0), Weather(20000.0, 90.0, 160.0, -12.0),
+               Weather(30000.0, 95.0, 240.0, -48.0))
+    wps = tuple(Waypoint(distance=x, heading=90.0, variation=0.0, weather=weather)
+                for x in (0.0, 250.0, 600.0))
+    return Flight(title="JET STREAM", aircraft="king_air_200", service_ceiling=33000.0,
+                  departure_altitude=5000.0, departure_velocity=135.0, arrival_altitude=5000.0,
+                  arrival_velocity=135.0, landing_weight=11000.0, altitude_nodes=12,
+                  velocity_nodes=10, distance_nodes=20, waypoints=wps, mode=mode)
