@@ -79,15 +79,12 @@ def timed(fn, reps: int):
     return wall, time.process_time() - c0
 
 
-def timed_adaptive(fn, min_reps: int = 3, min_total: float = 0.3, max_reps: int = 200):
-    """Repeat ``fn`` until at least min_reps calls and min_total seconds; the wall times."""
-    times = []
-    start = time.perf_counter()
-    while len(times) < max_reps and (len(times) < min_reps or time.perf_counter() - start < min_total):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return np.array(times)
+def cpu_jiffies() -> tuple[int, int]:
+    """Busy and steal jiffies of the whole machine so far (/proc/stat)."""
+    with open("/proc/stat") as fh:
+        f = [int(x) for x in fh.readline().split()[1:]]
+    user, nice, system, idle, iowait, irq, softirq, steal = (f + [0] * 8)[:8]
+    return user + nice + system + irq + softirq, steal
 
 
 def fit_exponent(x, t) -> float:
@@ -118,6 +115,7 @@ def machine() -> dict:
                 info[key.strip()] = val.strip()
     except (OSError, subprocess.CalledProcessError):
         pass
+    info["load_average_start"] = " ".join(f"{x:.2f}" for x in os.getloadavg())
     info["kernel"] = platform.release()
     info["python"] = platform.python_version()
     info["numpy"] = np.__version__
@@ -218,8 +216,18 @@ def bench_numpy(quick: bool) -> list[dict]:
         core = plan(f)
         base = numpy_dp.solve(f)
         check = check_baseline.compare(f, core=core, baseline=base)   # asserts
-        core_t = np.median(timed(lambda: plan(f), core_reps)[0])
-        np_t = np.median(timed(lambda: numpy_dp.solve(f), np_reps)[0])
+        # interleaved, so that a disturbance affects both sides alike
+        ct, nt = [], []
+        for r in range(max(core_reps, np_reps)):
+            if r < core_reps:
+                t0 = time.perf_counter()
+                plan(f)
+                ct.append(time.perf_counter() - t0)
+            if r < np_reps:
+                t0 = time.perf_counter()
+                numpy_dp.solve(f)
+                nt.append(time.perf_counter() - t0)
+        core_t, np_t = np.median(ct), np.median(nt)
         rows.append({"flight": name, "evals": core.burn_evaluations, "core_s": float(core_t),
                      "numpy_s": float(np_t), "ratio": float(np_t / core_t),
                      "core_reps": core_reps, "numpy_reps": np_reps,
@@ -242,20 +250,35 @@ def scaling(quick: bool) -> dict:
         "P": [(base_m, base_n, p) for p in ((25, 50, 100, 200) if quick else (25, 50, 100, 200, 400))],
     }
     out = {}
+    budget = 2.0 if quick else 6.0  # seconds per dimension
     for dim, sizes in series.items():
-        rows = []
+        cases = []
         for m, n, p in sizes:
             dist = 600.0 if dim != "P" else 8.0 * (p - 1)
             f = flights.synthetic(m, n, p, seed=3, mode="report", distance=dist, title="SCALING")
-            pl = plan(f)
-            t = timed_adaptive(lambda: plan(f), min_reps=3, min_total=0.15 if quick else 0.4)
-            rows.append({"M": m, "N": n, "P": p, "evals": pl.burn_evaluations,
-                         "median_s": float(np.median(t)), "reps": len(t)})
+            cases.append((m, n, p, f, plan(f).burn_evaluations))
+        # Round robin: one solve of every size a round, so that anything else running on the
+        # machine meanwhile slows all sizes alike rather than a few.
+        times = [[] for _ in cases]
+        start = time.perf_counter()
+        rounds = 0
+        while rounds < 5 or (time.perf_counter() - start < budget and rounds < 200):
+            for c, case in enumerate(cases):
+                t0 = time.perf_counter()
+                plan(case[3])
+                times[c].append(time.perf_counter() - t0)
+            rounds += 1
+        rows = [{"M": m, "N": n, "P": p, "evals": e, "median_s": float(np.median(t)),
+                 "min_s": float(np.min(t)), "reps": len(t)}
+                for (m, n, p, _, e), t in zip(cases, times)]
         x = [r[dim] for r in rows]
-        out[dim] = {"rows": rows, "exponent": fit_exponent(x, [r["median_s"] for r in rows]),
+        # The fastest solve of each size: the least disturbed by anything else on the machine.
+        out[dim] = {"rows": rows, "exponent": fit_exponent(x, [r["min_s"] for r in rows]),
+                    "median_exponent": fit_exponent(x, [r["median_s"] for r in rows]),
                     "evals_exponent": fit_exponent(x, [r["evals"] for r in rows])}
         log(f"  scaling in {dim}: time exponent {out[dim]['exponent']:.2f} "
-            f"(evaluations {out[dim]['evals_exponent']:.2f})")
+            f"(of the medians {out[dim]['median_exponent']:.2f}; evaluations "
+            f"{out[dim]['evals_exponent']:.2f}; {rounds} rounds)")
     return out
 
 
@@ -326,6 +349,9 @@ def render(res: dict) -> str:
     for k, v in mach.items():
         a(f"| {k} | {v} |")
     a("")
+    a("The load averages (1, 5, 15 min) and the CPU time of other processes during the run")
+    a("(/proc/stat less this run's own) show whether anything else ran on the machine meanwhile;")
+    a("with two vCPUs that may share a physical core, such load slows the core's solves.")
     a("The core is single-threaded unless it was built with OpenMP; the numpy baseline uses")
     a("elementwise ufuncs, gathers and reductions only (no BLAS call), so the BLAS and its threads")
     a("do not enter. numpy's SIMD exp and power differ from glibc's (which the core calls) in the")
@@ -389,20 +415,23 @@ def render(res: dict) -> str:
     a("")
     a("One dimension at a time (benchmarks/flights.py, seed 3, report mode). M and N on a 600 nmi")
     a("route with P = 60; P with 8 nmi segments (the route grows with P, so each stage is alike).")
-    a("Exponent: least-squares slope of log(time) against log(size); the method implies about 2")
+    a("Exponent: least-squares slope of log(time) against log(size), time the fastest of the")
+    a("solves of each size (the least disturbed; the slope of the medians is given too); the method")
+    a("implies about 2")
     a("in M and in N (a stage has (M N)^2 candidate moves) and 1 in P. The exponent of the")
     a("evaluation count is given beside it: the climb-gradient and flag cuts remove a share of the")
     a("moves that shrinks as M grows, so at these sizes the count grows a little slower than M^2.")
     a("")
     for dim in ("M", "N", "P"):
         s = sc[dim]
-        a(f"**{dim}**: time exponent **{s['exponent']:.2f}**, evaluation-count exponent {s['evals_exponent']:.2f}")
+        a(f"**{dim}**: time exponent **{s['exponent']:.2f}** (of the medians {s['median_exponent']:.2f}), "
+          f"evaluation-count exponent {s['evals_exponent']:.2f}")
         a("")
-        a("| M | N | P | evaluations | median s | solves | evaluations/s |")
-        a("|---:|---:|---:|---:|---:|---:|---:|")
+        a("| M | N | P | evaluations | fastest s | median s | solves | evaluations/s (fastest) |")
+        a("|---:|---:|---:|---:|---:|---:|---:|---:|")
         for r in s["rows"]:
-            a(f"| {r['M']} | {r['N']} | {r['P']} | {r['evals']} | {r['median_s']:.4g} | {r['reps']} | "
-              f"{r['evals'] / r['median_s']:.3g} |")
+            a(f"| {r['M']} | {r['N']} | {r['P']} | {r['evals']} | {r['min_s']:.4g} | {r['median_s']:.4g} | "
+              f"{r['reps']} | {r['evals'] / r['min_s']:.3g} |")
         a("")
     a("## 5. Memory")
     a("")
@@ -433,6 +462,8 @@ def main(argv=None) -> int:
         return 0
 
     t0 = time.perf_counter()
+    busy0, steal0 = cpu_jiffies()
+    own0 = os.times()
     res = {"quick": args.quick, "date": time.strftime("%Y-%m-%d %H:%M %Z"), "machine": machine()}
     log("machine: " + "; ".join(f"{k}={v}" for k, v in res["machine"].items()))
     log("0. the numpy baseline against the core")
@@ -452,6 +483,14 @@ def main(argv=None) -> int:
     log("5. memory")
     res["memory"] = memory(2000 if args.quick else 10000)
     res["elapsed_s"] = time.perf_counter() - t0
+    res["machine"]["load_average_end"] = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    busy1, steal1 = cpu_jiffies()
+    own1 = os.times()
+    hz = os.sysconf("SC_CLK_TCK")
+    own = sum(own1[:4]) - sum(own0[:4])
+    res["machine"]["cpu_seconds_of_others_during_run"] = (
+        f"{max(0.0, (busy1 - busy0) / hz - own):.0f} s of {res['elapsed_s'] * (os.cpu_count() or 1):.0f} "
+        f"core-seconds (steal {(steal1 - steal0) / hz:.0f} s)")
 
     text = render(res)
     out = args.output if args.output is not None else (None if args.quick else ROOT / "docs" / "performance.md")
