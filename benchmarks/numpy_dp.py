@@ -18,8 +18,13 @@ the kinetic-energy constants, docs/fidelity.md F-11 and F-28), and runs the back
   2d the first minimum of B + W(m,n,k) in the core's loop order (m outer, n inner, strict <)
   and the 2% rule exactly as the core applies it (F-17); 2e the flags; stage 1 only (1,1,1).
 
+The Python loops are over the distance stages (the backward pass is sequential in k), the
+node insertion of Section 4.2 (sequential by definition) and the path read-out; none is over
+the (i, j, m, n) of a stage.
+
 Every floating-point expression is evaluated in the order the Fortran writes it (no
-reassociation), so on the same libm the two agree to the last bit or nearly so; the check in
+reassociation). numpy's SIMD exp and power differ from glibc's (the core's) in the last bit for
+some arguments, so the two agree to about 1e-16 relative rather than bit for bit; the check in
 benchmarks/check_baseline.py asserts the same path, W(1,1,1) to 1e-6 relative and the same
 evaluation count.
 

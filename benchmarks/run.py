@@ -167,7 +167,34 @@ def bench_appendix_d(reps: int) -> list[dict]:
                      "mean_ms": float(ms.mean()), "evals": plan(f).burn_evaluations,
                      "cpu_per_call_ms": cpu / reps * 1e3})
         log(f"  Appendix D ({mode}): median {p50:.4f} ms, IQR {p25:.4f}..{p75:.4f} ms over {reps}")
+    rows[0]["in_core_call_ms"] = _in_core_call_ms(flights.appendix_d("1982"), min(reps, 1000))
     return rows
+
+
+def _in_core_call_ms(f, reps: int):
+    """Median time (ms) inside the wrapped core call of plan (fuelplan.flight._api.plan, the
+    f90wrap facade: argument conversion and the Fortran), to tell the Python side's share.
+    None when the wrapper is laid out otherwise."""
+    import fuelplan.flight as fl
+    api = getattr(fl, "_api", None)
+    orig = getattr(api, "plan", None)
+    if orig is None:
+        return None
+    acc = []
+
+    def wrapped(*a, **k):
+        t0 = time.perf_counter()
+        out = orig(*a, **k)
+        acc.append(time.perf_counter() - t0)
+        return out
+
+    try:
+        api.plan = wrapped
+        for _ in range(reps):
+            plan(f)
+    finally:
+        api.plan = orig
+    return float(np.median(acc) * 1e3)
 
 
 # ----------------------------------------------------------------------------- 2. dense grid
@@ -383,6 +410,12 @@ def render(res: dict) -> str:
         a(f"| {r['mode']} | {r['reps']} | {r['median_ms']:.4f} | {r['iqr_ms']:.4f} ({r['p25_ms']:.4f}..{r['p75_ms']:.4f}) | "
           f"{r['p5_ms']:.4f}..{r['p95_ms']:.4f} | {r['min_ms']:.4f} | {r['mean_ms']:.4f} | {r['evals']} |")
     a("")
+    inside = res["appendix_d"][0].get("in_core_call_ms")
+    if inside is not None:
+        a(f"Of the 1982-mode solve, {inside:.4f} ms (median) is spent inside the wrapped core call")
+        a("(`fuelplan.flight._api.plan`: f90wrap's argument handling and the Fortran); the rest is")
+        a("the Python side of `plan` (arrays in, the Plan out).")
+        a("")
     a("## 2. Fuel-burn evaluations per second on the dense grid")
     a("")
     d = res["dense"]
@@ -405,11 +438,15 @@ def render(res: dict) -> str:
     a("`plan`, which also burns the path forward. Each row asserted the same path, W(1,1,1) to 1e-6")
     a("relative and the same evaluation count first.")
     a("")
-    a("| flight | evaluations | core s | numpy s | core faster by | W(1,1,1) rel. diff |")
-    a("|---|---:|---:|---:|---:|---:|")
+    a("| flight | evaluations | core s (median) | numpy s (median) | solves core / numpy | core faster by | W(1,1,1) rel. diff |")
+    a("|---|---:|---:|---:|---:|---:|---:|")
     for r in res["numpy"]:
-        a(f"| {r['flight']} | {r['evals']} | {r['core_s']:.4g} | {r['numpy_s']:.4g} | {r['ratio']:.1f}x | "
-          f"{r['w111_rel']:.1e} |")
+        a(f"| {r['flight']} | {r['evals']} | {r['core_s']:.4g} | {r['numpy_s']:.4g} | "
+          f"{r['core_reps']} / {r['numpy_reps']} | {r['ratio']:.1f}x | {r['w111_rel']:.1e} |")
+    a("")
+    a("The baseline prunes the forbidden moves before the burn where that is faster (stages with")
+    a(f"fewer than {numpy_dp.PRUNE_BELOW:.0%} of the moves allowed) and otherwise computes every move")
+    a("and masks. The target is judged on the last row (the dense grid; with --quick, the medium one).")
     a("")
     a("## 4. Scaling in M, N and P")
     a("")
