@@ -254,6 +254,10 @@ contains
     real(dp), allocatable :: e17(:, :), ffmax(:, :)
     integer, allocatable :: mtops(:), altf(:, :), velf(:, :)
     real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :)
+    real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
+    integer, allocatable :: lst(:, :, :), pos(:, :, :), mdesc(:)
+    real(dp) :: wmin
+    integer :: t, n, c
     logical :: turboprop
 
     nm = pb%m
@@ -291,43 +295,214 @@ contains
     end do
     altf = iflag(:, :, k) / 10
     velf = mod(iflag(:, :, k), 10)
-    allocate (wok(nm, nn), altd(nm, nn), veld(nm, nn), desc(nm, ilast))
+    allocate (wok(nm, nn), altd(nm, nn), veld(nm, nn), desc(nm, ilast), mdesc(ilast), &
+      lst(nm, nn, 0:3), pos(0:nm, nn, 0:3))
     wok = merge(1.0_dp, 0.0_dp, w(:, :, k) <= W_UNREACHABLE)
     altd = real(altf, dp)
     veld = real(velf, dp)
     do i = 1, ilast
       desc(:, i) = merge(1.0_dp, 0.0_dp, pb%h(i, k - 1) > pb%h(:, k))
+      mdesc(i) = count(pb%h(i, k - 1) > pb%h(:, k))  ! the descents are m = 1..mdesc(i)
     end do
+    ! For each n, the successors a move may reach whatever its start, as sorted lists:
+    ! lst(:,n,t) holds the reachable m (2a(5)), with ALT = 1 when t has bit 1 (for descents,
+    ! 2a(2)) and VEL = 1 when t has bit 2 (for decelerations, 2a(3)); pos(x,n,t) counts the
+    ! entries up to m = x.
+    pos = 0
+    do t = 0, 3
+      do n = 1, nn
+        c = 0
+        do m = 1, nm
+          if (w(m, n, k) <= W_UNREACHABLE .and. (iand(t, 1) == 0 .or. altf(m, n) == 1) &
+              .and. (iand(t, 2) == 0 .or. velf(m, n) == 1)) then
+            c = c + 1
+            lst(c, n, t) = m
+          end if
+          pos(m, n, t) = c
+        end do
+      end do
+    end do
+    wmin = minval(w(:, :, k))
 
     ! The states of a stage are independent: with an OpenMP build (meson -Dopenmp=true) they
     ! are shared out among the threads; the counts are sums, so the results are identical.
-    !$omp parallel do collapse(2) schedule(dynamic, 4) default(shared) private(i, j, nev, fired, cutl) &
+    !$omp parallel default(shared) private(i, j, nev, fired, cutl, cand, burn, tmax, cmin, nevacc) &
     !$omp reduction(+:evals, n2pct, cuts)
+    allocate (cand(nm), burn(nm, nn), tmax(nm), cmin(nn), nevacc(nm))
+    !$omp do collapse(2) schedule(dynamic, 4)
     do j = 1, jlast
       do i = 1, ilast
-        call solve_state(i, j, nev, fired, cutl)
+        call solve_state(i, j, cand, burn, tmax, cmin, nevacc, nev, fired, cutl)
         evals = evals + nev
         n2pct = n2pct + fired
         cuts = cuts + cutl
       end do
     end do
-    !$omp end parallel do
+    !$omp end do
+    deallocate (cand, burn, tmax, cmin, nevacc)
+    !$omp end parallel
 
   contains
 
-    !> Step 2a-2e for the state (i,j,k-1).
-    subroutine solve_state(i, j, nev, fired, cutl)
+    !> Step 2a-2e for the state (i,j,k-1); cand, burn, tmax, cmin, nevacc are work arrays.
+    subroutine solve_state(i, j, cand, burn, tmax, cmin, nevacc, nev, fired, cutl)
       integer, intent(in) :: i, j
+      real(dp), intent(out) :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
       integer(i8), intent(out) :: nev
       integer, intent(out) :: fired
       integer, intent(out) :: cutl(NCUT)
-      integer :: m, n, mb, nb, alt, vel, c, mtop, m8
-      real(dp) :: okd, decd, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, best, fn, acc(8)
-      real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
-      logical :: decel
-      allocate (cand(nm), burn(nm, nn), tmax(nm), cmin(nn), nevacc(nm))
+      integer :: mb, nb, alt, vel, mtop
+      real(dp) :: h1, v1, best, bbest, bconst
+      logical :: found
       fired = 0
       cutl = 0
+      v1 = pb%v(j, k - 1)
+      h1 = pb%h(i, k - 1)
+      mtop = mtops(i)
+      found = .false.
+      if (.not. diagnose) call sparse_best(i, j, found, best, mb, nb, bbest, nev)
+      if (found) then
+        bconst = move_value(i, j, i, j)
+      else
+        call full_best(i, j, cand, burn, tmax, cmin, nevacc, nev, cutl, best, mb, nb)
+        bbest = burn(mb, nb)
+        bconst = burn(i, j)
+      end if
+      ! 2d: keep the constant altitude/velocity move when the best burn differs from its
+      ! burn by less than 2% (FIDELITY F-17).
+      if ((mb /= i .or. nb /= j) .and. bconst < B_FORBIDDEN .and. bbest < B_FORBIDDEN) then
+        if (abs(bbest - bconst) < pb%two_percent * bconst) then
+          mb = i
+          nb = j
+          best = bconst + w(i, j, k)
+          fired = 1
+        end if
+      end if
+      w(i, j, k - 1) = best
+      iop(i, j, k - 1) = pack_iop(mb, nb)
+      ! 2e: ALT = 0 if climbing, VEL = 0 if accelerating; otherwise the successor's flags.
+      alt = altf(mb, nb)
+      vel = velf(mb, nb)
+      if (pb%h(mb, k) > h1) alt = 0
+      if (pb%v(nb, k) > v1) vel = 0
+      iflag(i, j, k - 1) = pack_iflag(alt, vel)
+    end subroutine solve_state
+
+    !> The burn of the move (i,j,k-1) -> (m,n,k), B_FORBIDDEN when 2a forbids it: the same
+    !> expressions as full_best's loops, one move at a time.
+    real(dp) function move_value(i, j, m, n) result(b)
+      integer, intent(in) :: i, j, m, n
+      real(dp) :: h1, v1, v2, vbar, vt, gs, t, dke, wmn
+      logical :: counted
+      h1 = pb%h(i, k - 1)
+      v1 = pb%v(j, k - 1)
+      v2 = pb%v(n, k)
+      vbar = 0.5_dp * (v1 + v2)
+      vt = vbar * FPS_PER_KT
+      dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+      wmn = w(m, n, k)
+      call lane(m, i, wmn, h1, vbar, vt, vt**3, 1.0_dp / vt, dke, b, t, gs)
+      counted = gs > 0.0_dp .and. wmn <= W_UNREACHABLE .and. m <= mtops(i) &
+        .and. .not. (h1 > pb%h(m, k) .and. altf(m, n) == 0) .and. .not. (v1 > v2 .and. velf(m, n) == 0)
+      if (.not. counted .or. b > ffmax(m, i) * t) b = B_FORBIDDEN
+    end function move_value
+
+    !> One move's time t and burn b (F-14 floor included), gs its ground speed.
+    subroutine lane(m, i, wmn, h1, vbar, vt, vt3, inv_vt, dke, b, t, gs)
+      integer, intent(in) :: m, i
+      real(dp), intent(in) :: wmn, h1, vbar, vt, vt3, inv_vt, dke
+      real(dp), intent(out) :: b, t, gs
+      real(dp) :: fn
+      gs = vbar - hwbar(m, i)
+      t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
+      if (turboprop) then
+        b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
+          + k15 * wmn * (dke + dh(m, i))
+      else
+        fn = pb%ac(1) * rs(m, i) * vt**2 / 2.0_dp + 2.0_dp * pb%ac(2) * wmn**2 * inv_rs(m, i) * inv_vt**2 &
+          + wmn * (dke + dh(m, i)) / (t * vt)
+        b = burn_from_thrust(pb%engine, pb%ac, t, vt, fn, h1, pb%h(m, k), e17(m, i))
+      end if
+      b = max(b, idle * t)                                                   ! F-14
+    end subroutine lane
+
+    !> The best move of (i,j,k-1) over the successors the lists allow, each burn evaluated
+    !> once. found is false when no move is allowed, or when a forbidden move (B_FORBIDDEN
+    !> + W >= B_FORBIDDEN + wmin) could still be the minimum: then full_best decides.
+    subroutine sparse_best(i, j, found, best, mb, nb, bbest, nev)
+      integer, intent(in) :: i, j
+      logical, intent(out) :: found
+      real(dp), intent(out) :: best, bbest
+      integer, intent(out) :: mb, nb
+      integer(i8), intent(out) :: nev
+      integer :: n, m, q, t, tt, seg, q1, q2, md, mt, mbn
+      real(dp) :: h1, v1, v2, vbar, vt, vt3, inv_vt, dke, b, tm, gs, c, bestn, bbn
+      h1 = pb%h(i, k - 1)
+      v1 = pb%v(j, k - 1)
+      mt = mtops(i)
+      md = min(mdesc(i), mt)
+      nev = 0
+      best = huge(1.0_dp)
+      bbest = B_FORBIDDEN
+      mb = 1
+      nb = 1
+      do n = 1, nn
+        v2 = pb%v(n, k)
+        vbar = 0.5_dp * (v1 + v2)
+        vt = vbar * FPS_PER_KT
+        vt3 = vt**3
+        inv_vt = 1.0_dp / vt
+        dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+        t = merge(2, 0, v1 > v2)
+        bestn = huge(1.0_dp)
+        bbn = B_FORBIDDEN
+        mbn = nm + 1
+        ! descents (the list with ALT = 1), then level moves and climbs up to the gradient's limit
+        do seg = 1, 2
+          if (seg == 1) then
+            tt = t + 1
+            q1 = 1
+            q2 = pos(md, n, tt)
+          else
+            tt = t
+            q1 = pos(min(mdesc(i), nm), n, tt) + 1
+            q2 = pos(mt, n, tt)
+          end if
+          do q = q1, q2
+            m = lst(q, n, tt)
+            call lane(m, i, w(m, n, k), h1, vbar, vt, vt3, inv_vt, dke, b, tm, gs)
+            if (.not. (gs > 0.0_dp)) cycle
+            nev = nev + 1
+            if (b > ffmax(m, i) * tm) cycle                                    ! 2a(1)
+            c = b + w(m, n, k)
+            if (c < bestn) then
+              bestn = c
+              bbn = b
+              mbn = m
+            end if
+          end do
+        end do
+        if (bestn < best .or. (bestn == best .and. mbn < mb)) then
+          best = bestn
+          bbest = bbn
+          mb = mbn
+          nb = n
+        end if
+      end do
+      found = best < B_FORBIDDEN + wmin
+    end subroutine sparse_best
+
+    !> Every move of (i,j,k-1) at once, vectorised over m; with diagnose, the cuts by reason.
+    subroutine full_best(i, j, cand, burn, tmax, cmin, nevacc, nev, cutl, best, mb, nb)
+      integer, intent(in) :: i, j
+      real(dp), intent(out) :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
+      integer(i8), intent(out) :: nev
+      integer, intent(inout) :: cutl(NCUT)
+      real(dp), intent(out) :: best
+      integer, intent(out) :: mb, nb
+      integer :: m, n, c, mtop, m8
+      real(dp) :: okd, decd, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, fn, acc(8)
+      logical :: decel
       v1 = pb%v(j, k - 1)
       h1 = pb%h(i, k - 1)
       mtop = mtops(i)
@@ -423,25 +598,7 @@ contains
           end if
         end if
       end do
-      ! 2d: keep the constant altitude/velocity move when the best burn differs from its
-      ! burn by less than 2% (FIDELITY F-17).
-      if ((mb /= i .or. nb /= j) .and. burn(i, j) < B_FORBIDDEN .and. burn(mb, nb) < B_FORBIDDEN) then
-        if (abs(burn(mb, nb) - burn(i, j)) < pb%two_percent * burn(i, j)) then
-          mb = i
-          nb = j
-          best = burn(i, j) + w(i, j, k)
-          fired = 1
-        end if
-      end if
-      w(i, j, k - 1) = best
-      iop(i, j, k - 1) = pack_iop(mb, nb)
-      ! 2e: ALT = 0 if climbing, VEL = 0 if accelerating; otherwise the successor's flags.
-      alt = altf(mb, nb)
-      vel = velf(mb, nb)
-      if (pb%h(mb, k) > h1) alt = 0
-      if (pb%v(nb, k) > v1) vel = 0
-      iflag(i, j, k - 1) = pack_iflag(alt, vel)
-    end subroutine solve_state
+    end subroutine full_best
   end subroutine generic_segment
 
   !> Steps 1 to 3: backward from the arrival weight W(1,1,P) to W(1,1,1). With diagnose,
