@@ -369,6 +369,13 @@ def render(res: dict) -> str:
     a(f"| cost quadratic in M*N (exponents in M and in N in [{lo}, {hi}]) | M {sc['M']['exponent']:.2f}, "
       f"N {sc['N']['exponent']:.2f} | {_met(ok)} |")
     a("")
+    if not ok:
+        a("The full method makes (M N)^2 moves a stage; the core evaluates only the moves that the "
+          "climb gradient, the smoothness flags and the 90,000 lb sentinel allow, so its time grows "
+          "more slowly than quadratically (the exponents of its evaluation count are in the scaling "
+          "table below), and part of its time is work linear in M N a stage (the successor lists, "
+          "the per-pair quantities). Slower growth than the method implies, not faster.")
+        a("")
     a("## Machine")
     a("")
     a("| | |")
