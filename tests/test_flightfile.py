@@ -129,3 +129,17 @@ def test_apple2_reprompts_for_landing_weight_at_or_below_empty_weight():
     assert "OPERATING EMPTY WEIGHT" in run.stderr
     line = next(ln for ln in run.stdout.splitlines() if ln.startswith("DEPARTURE WEIGHT="))
     assert abs(float(line.split("=")[1]) - 11784.3645) < 0.1  # the printed Table D-1 value
+
+
+def test_apple2_reprompts_for_nodes_not_increasing_and_too_many_waypoints():
+    answers = (FIXTURES / "appendix_d" / "answers_as_run.txt").read_text()
+    answers = answers.replace("\n10,10,10,5\n", "\n10,10,4,5\n10,10,10,5\n", 1)
+    answers = answers.replace("\n135.,155.,175.,190.,200.,210.,220.,230.,250.,270.\n",
+                              "\n135.,155.,150.,190.,200.,210.,220.,230.,250.,270.\n"
+                              "135.,155.,175.,190.,200.,210.,220.,230.,250.,270.\n", 1)
+    run = subprocess.run([sys.executable, "-m", "fuelplan", "apple2"], input=answers,
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert "WAYPOINTS MUST BE 2 TO NO. OF DIST.NODES" in run.stderr
+    assert "VELOCITY NODES MUST BE STRICTLY INCREASING" in run.stderr
+    assert "OPTIMUM PATH FUEL BURN" in run.stdout
