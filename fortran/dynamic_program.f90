@@ -388,8 +388,7 @@ contains
       iflag(i, j, k - 1) = pack_iflag(alt, vel)
     end subroutine solve_state
 
-    !> The burn of the move (i,j,k-1) -> (m,n,k), B_FORBIDDEN when 2a forbids it: the same
-    !> expressions as full_best's loops, one move at a time.
+    !> The burn of the move (i,j,k-1) -> (m,n,k), B_FORBIDDEN when 2a forbids it.
     real(dp) function move_value(i, j, m, n) result(b)
       integer, intent(in) :: i, j, m, n
       real(dp) :: h1, v1, v2, vbar, vt, gs, t, dke, wmn
@@ -516,28 +515,10 @@ contains
         dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
         decel = v1 > v2
         decd = merge(1.0_dp, 0.0_dp, decel)
-        if (turboprop) then
-          do m = 1, mtop
-            wmn = w(m, n, k)
-            gs = vbar - hwbar(m, i)
-            t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
-            b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
-              + k15 * wmn * (dke + dh(m, i))
-            burn(m, n) = max(b, idle * t)                                   ! F-14
-            tmax(m) = ffmax(m, i) * t
-          end do
-        else
-          do m = 1, mtop
-            wmn = w(m, n, k)
-            gs = vbar - hwbar(m, i)
-            t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
-            fn = pb%ac(1) * rs(m, i) * vt**2 / 2.0_dp + 2.0_dp * pb%ac(2) * wmn**2 * inv_rs(m, i) * inv_vt**2 &
-              + wmn * (dke + dh(m, i)) / (t * vt)
-            b = burn_from_thrust(pb%engine, pb%ac, t, vt, fn, h1, pb%h(m, k), e17(m, i))
-            burn(m, n) = max(b, idle * t)                                   ! F-14
-            tmax(m) = ffmax(m, i) * t
-          end do
-        end if
+        do m = 1, mtop
+          call lane(m, i, w(m, n, k), h1, vbar, vt, vt3, inv_vt, dke, burn(m, n), t, gs)
+          tmax(m) = ffmax(m, i) * t
+        end do
         ! 2a(2), (3), (5) and the ground speed as 0/1 factors (double lanes vectorise).
         do m = 1, mtop
           okd = merge(1.0_dp, 0.0_dp, vbar - hwbar(m, i) > 0.0_dp) * wok(m, n) &   ! 2a(5)
