@@ -257,7 +257,7 @@ contains
     real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
     integer, allocatable :: lst(:, :, :), pos(:, :, :), mdesc(:)
     real(dp) :: wmin
-    integer :: t, n, c
+    integer :: t, n, c, mwmin, nwmin
     logical :: turboprop
 
     nm = pb%m
@@ -322,7 +322,18 @@ contains
         end do
       end do
     end do
+    ! When no move of a state is allowed, every candidate is B_FORBIDDEN + W(m,n,k): the
+    ! minimum is at the first (m outer, n inner) least W of the stage.
     wmin = minval(w(:, :, k))
+    mwmin = 0
+    do m = 1, nm
+      n = findloc(w(m, :, k), wmin, dim=1)
+      if (n > 0) then
+        mwmin = m
+        nwmin = n
+        exit
+      end if
+    end do
 
     ! The states of a stage are independent: with an OpenMP build (meson -Dopenmp=true) they
     ! are shared out among the threads; the counts are sums, so the results are identical.
@@ -363,6 +374,12 @@ contains
       if (.not. diagnose) call sparse_best(i, j, found, best, mb, nb, bbest, nev)
       if (found) then
         bconst = move_value(i, j, i, j)
+      else if (.not. diagnose .and. bbest >= B_FORBIDDEN) then
+        ! no move allowed at all: the state cannot reach the arrival (2a(5) for its predecessors)
+        best = B_FORBIDDEN + wmin
+        mb = mwmin
+        nb = nwmin
+        bconst = B_FORBIDDEN
       else
         call full_best(i, j, cand, burn, tmax, cmin, nevacc, nev, cutl, best, mb, nb)
         bbest = burn(mb, nb)
