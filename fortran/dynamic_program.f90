@@ -408,20 +408,30 @@ contains
     !> The burn of the move (i,j,k-1) -> (m,n,k), B_FORBIDDEN when 2a forbids it.
     real(dp) function move_value(i, j, m, n) result(b)
       integer, intent(in) :: i, j, m, n
-      real(dp) :: h1, v1, v2, vbar, vt, gs, t, dke, wmn
+      real(dp) :: h1, v1, v2, vbar, vt, vt3, inv_vt, gs, t, dke, wmn
       logical :: counted
       h1 = pb%h(i, k - 1)
       v1 = pb%v(j, k - 1)
       v2 = pb%v(n, k)
-      vbar = 0.5_dp * (v1 + v2)
-      vt = vbar * FPS_PER_KT
-      dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+      call speeds(v1, v2, vbar, vt, vt3, inv_vt, dke)
       wmn = w(m, n, k)
-      call lane(m, i, wmn, h1, vbar, vt, vt**3, 1.0_dp / vt, dke, b, t, gs)
+      call lane(m, i, wmn, h1, vbar, vt, vt3, inv_vt, dke, b, t, gs)
       counted = gs > 0.0_dp .and. wmn <= W_UNREACHABLE .and. m <= mtops(i) &
         .and. .not. (h1 > pb%h(m, k) .and. altf(m, n) == 0) .and. .not. (v1 > v2 .and. velf(m, n) == 0)
       if (.not. counted .or. b > ffmax(m, i) * t) b = B_FORBIDDEN
     end function move_value
+
+    !> What a move's burn needs of its two speeds v1 -> v2 (kt): the mean TAS in kt and ft/s,
+    !> its cube and inverse, and the kinetic-energy change per pound (ft) of F-28.
+    pure subroutine speeds(v1, v2, vbar, vt, vt3, inv_vt, dke)
+      real(dp), intent(in) :: v1, v2
+      real(dp), intent(out) :: vbar, vt, vt3, inv_vt, dke
+      vbar = 0.5_dp * (v1 + v2)
+      vt = vbar * FPS_PER_KT
+      vt3 = vt**3
+      inv_vt = 1.0_dp / vt
+      dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+    end subroutine speeds
 
     !> One move's time t and burn b (F-14 floor included), gs its ground speed.
     subroutine lane(m, i, wmn, h1, vbar, vt, vt3, inv_vt, dke, b, t, gs)
@@ -464,11 +474,7 @@ contains
       nb = 1
       do n = 1, nn
         v2 = pb%v(n, k)
-        vbar = 0.5_dp * (v1 + v2)
-        vt = vbar * FPS_PER_KT
-        vt3 = vt**3
-        inv_vt = 1.0_dp / vt
-        dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+        call speeds(v1, v2, vbar, vt, vt3, inv_vt, dke)
         t = merge(2, 0, v1 > v2)
         bestn = huge(1.0_dp)
         bbn = B_FORBIDDEN
@@ -525,11 +531,7 @@ contains
       nevacc = 0.0_dp
       do n = 1, nn
         v2 = pb%v(n, k)
-        vbar = 0.5_dp * (v1 + v2)
-        vt = vbar * FPS_PER_KT
-        vt3 = vt**3
-        inv_vt = 1.0_dp / vt
-        dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
+        call speeds(v1, v2, vbar, vt, vt3, inv_vt, dke)
         decel = v1 > v2
         decd = merge(1.0_dp, 0.0_dp, decel)
         do m = 1, mtop
