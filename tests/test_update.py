@@ -134,3 +134,23 @@ def test_to_dataframe(sample_plan):
     df = sample_plan.to_dataframe()
     assert list(df["distance"]) == list(sample_plan.distance_nodes)
     assert df["burn_to_next"].iloc[:-1].tolist() == sample_plan.segment_burn.tolist()
+
+
+def test_readme_python_examples_run():
+    # README's examples, run as written (from the repository root, where they are meant).
+    import os
+    import re
+
+    from conftest import FIXTURES
+
+    root = FIXTURES.parent
+    text = (root / "README.md").read_text()
+    here = os.getcwd()
+    try:
+        os.chdir(root)
+        namespace = {}  # the blocks read as one session
+        for block in re.findall(r"```python\n(.*?)```", text, re.S):
+            exec(compile(block, "README.md", "exec"), namespace)
+        assert namespace["result"].departure_weight > 11250.0
+    finally:
+        os.chdir(here)
