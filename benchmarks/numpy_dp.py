@@ -88,8 +88,8 @@ class Problem:
     v: np.ndarray        # (N, P) true airspeed, kt
     d: np.ndarray        # (P,) nmi
     rho: np.ndarray      # (M, P) slug/ft^3
-    hw_out: np.ndarray   # (M, P) headwind on the segment leaving the node, kt
-    hw_in: np.ndarray    # (M, P) headwind on the segment arriving at the node, kt
+    hw_out: np.ndarray   # (M, P) headwind + 1j crosswind on the segment leaving the node, kt
+    hw_in: np.ndarray    # (M, P) headwind + 1j crosswind on the segment arriving at the node, kt
     ke_fps_per_kt: float
     ke_g: float
     climb_gradient: float
@@ -97,6 +97,7 @@ class Problem:
     landing_weight: float
     alt_nodes: np.ndarray
     vel_nodes: np.ndarray
+    wind_triangle: bool = False  # report mode: A-13's ground speed (F-12)
 
 
 # ----------------------------------------------------------------------------- Section 4.2
@@ -211,6 +212,7 @@ def build_problem(flight) -> Problem:
     v[0, p - 1] = flight.arrival_velocity
 
     # apply_mode (F-11, F-28)
+    wind_triangle = flight.mode == "report"
     if flight.mode == "1982":
         ke_fps, ke_g = KE_FPS_PER_KT_1982, KE_G_1982
         course_out = np.zeros(p)
@@ -232,17 +234,29 @@ def build_problem(flight) -> Problem:
         raise ValueError("weather: a node's fitted temperature leaves no air")
 
     def headwind(course):
+        """Headwind + 1j crosswind (weather.f90's headwind and crosswind)."""
         cr = course * DEG
         c7 = c[0] * np.cos(cr) + c[2] * np.sin(cr)
         c8 = c[1] * np.cos(cr) + c[3] * np.sin(cr)
-        return c7 + c8 * h
+        s_, co = np.sin(cr), np.cos(cr)
+        xw = -c[0] * s_ + c[2] * co + (-c[1] * s_ + c[3] * co) * h
+        return (c7 + c8 * h) + 1j * xw
 
     return Problem(m, n, p, const, h, v, d, rho, headwind(course_out), headwind(course_in),
                    ke_fps, ke_g, flight.climb_gradient, flight.two_percent, flight.landing_weight,
-                   alt, vel)
+                   alt, vel, wind_triangle)
 
 
 # ----------------------------------------------------------------------------- the burns
+
+def _ground_speed(pb, vbar, hwbar, xw2):
+    """dynamic_program.f90's ground_speed: A-13's wind triangle in report mode."""
+    if not pb.wind_triangle:
+        return vbar - hwbar
+    x = vbar ** 2 - xw2
+    with np.errstate(invalid="ignore"):
+        return np.where(x > 0.0, np.sqrt(np.maximum(x, 0.0)) - hwbar, -1.0)
+
 
 def _max_fuel_flow(pb: Problem, hmean: np.ndarray, climbing: np.ndarray) -> np.ndarray:
     def poly(row):
@@ -274,7 +288,9 @@ def _stage_burns(pb: Problem, k: int, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w, a
     slant = np.sqrt(dist ** 2 + dh ** 2)
     rhos = 0.5 * (rho1 + rho2) * a["SW"]
     expo = np.exp(a["K17"] * 0.5 * hsum)
-    hws = 0.5 * (hw1 + hw2)
+    hwc = 0.5 * (hw1 + hw2)
+    hws = hwc.real
+    xw2 = hwc.imag ** 2
     mff = _max_fuel_flow(pb, 0.5 * hsum, h2 > h1)
     # per (j, n), shape (1,J,1,N)
     vs = 0.5 * (v1 + v2)
@@ -291,7 +307,7 @@ def _stage_burns(pb: Problem, k: int, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w, a
         im = i * M + m
         jn = j * N + n
         mn = m * N + n
-        gs = vs.ravel().take(jn) - hws.ravel().take(im)
+        gs = _ground_speed(pb, vs.ravel().take(jn), hws.ravel().take(im), xw2.ravel().take(im))
         ok = gs > 0.0
         if not ok.all():
             i, j, m, n, im, jn, mn, gs = (x[ok] for x in (i, j, m, n, im, jn, mn, gs))
@@ -301,7 +317,7 @@ def _stage_burns(pb: Problem, k: int, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w, a
         c2w, wke, w = (np.ascontiguousarray(x).ravel().take(mn) for x in (c2w, wke, w))
         count = flat.size
     else:
-        gs = vs - hws
+        gs = _ground_speed(pb, vs, hws, xw2)
         computed = allowed & (gs > 0.0)
         count = int(np.count_nonzero(computed))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):

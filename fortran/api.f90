@@ -465,7 +465,8 @@ contains
     real(dp), intent(in) :: h(:)
     real(dp), intent(out) :: hp(:)
     integer :: k
-    real(dp) :: temp, rho, hwo, hwi
+    real(dp) :: temp, rho
+    complex(dp) :: hwo, hwi
     do k = 1, size(h)
       call node_conditions(pb, k, h(k), temp, hp(k), rho, hwo, hwi)
     end do

@@ -8,7 +8,7 @@ module fp_dynamic_program
   use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE, IX_SW, ENGINE_TURBOPROP
   use fp_atmosphere, only: density_a14, pressure_altitude_step5
   use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow, burn_from_thrust
-  use fp_weather, only: NCOEF, headwind, temperature_at
+  use fp_weather, only: NCOEF, headwind, crosswind, temperature_at
   implicit none
   private
 
@@ -37,8 +37,12 @@ module fp_dynamic_program
     real(dp), allocatable :: course_out(:) !< course (deg) of the segment leaving node k
     real(dp), allocatable :: course_in(:)  !< course (deg) of the segment arriving at node k
     real(dp), allocatable :: rho(:, :)     !< rho(i,k): density at node (i,k), slug/ft^3
-    real(dp), allocatable :: hw_out(:, :)  !< headwind (kt) at node (i,k) on the segment leaving it
-    real(dp), allocatable :: hw_in(:, :)   !< headwind (kt) at node (i,k) on the segment arriving
+    !> The wind at node (i,k) on the segment leaving it and on the one arriving, as
+    !> headwind + i crosswind (kt): complex numbers as plane vectors along/across the course.
+    complex(dp), allocatable :: hw_out(:, :)
+    complex(dp), allocatable :: hw_in(:, :)
+    !> Ground speed by A-13's wind triangle (report mode) or TAS less headwind (1982, F-12).
+    logical :: wind_triangle = .false.
     real(dp) :: ke_fps_per_kt = FPS_PER_KT !< the knot of the kinetic-energy term (F-28)
     real(dp) :: ke_g = G_FTS2              !< the g of the kinetic-energy term (F-28)
     real(dp) :: climb_gradient = 0.10_dp   !< step 2a(4)
@@ -61,6 +65,7 @@ contains
     p = pb%p
     if (pb%mode == MODE_1982) then
       ! FIDELITY F-28: the 1982 program's kinetic-energy term used its own rounded constants.
+      pb%wind_triangle = .false.
       pb%ke_fps_per_kt = KE_FPS_PER_KT_1982
       pb%ke_g = KE_G_1982
       ! FIDELITY F-11: the 1982 run took the north wind (course 0) at every node but the
@@ -71,6 +76,8 @@ contains
     else
       pb%ke_fps_per_kt = FPS_PER_KT
       pb%ke_g = G_FTS2
+      ! FIDELITY F-12: A-13, the ground speed from the wind triangle.
+      pb%wind_triangle = .true.
       ! Section 4.2: a node takes its waypoint's heading, an inserted node that of D_q; a
       ! segment flies the course of the node it leaves.
       do k = 1, p
@@ -98,13 +105,29 @@ contains
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
     real(dp), intent(in) :: h
-    real(dp), intent(out) :: temp, hp, rho, hw_out, hw_in
+    real(dp), intent(out) :: temp, hp, rho
+    complex(dp), intent(out) :: hw_out, hw_in
     temp = temperature_at(pb%coef(:, k), h)
     hp = pressure_altitude_step5(temp)
     rho = density_a14(temp, hp)
-    hw_out = headwind(pb%coef(:, k), pb%course_out(k), h)
-    hw_in = headwind(pb%coef(:, k), pb%course_in(k), h)
+    hw_out = cmplx(headwind(pb%coef(:, k), pb%course_out(k), h), crosswind(pb%coef(:, k), pb%course_out(k), h), dp)
+    hw_in = cmplx(headwind(pb%coef(:, k), pb%course_in(k), h), crosswind(pb%coef(:, k), pb%course_in(k), h), dp)
   end subroutine node_conditions
+
+  !> The ground speed (kt) at mean true airspeed vbar (kt) in the mean wind wbar (headwind +
+  !> i crosswind): A-13's wind triangle, sqrt(vbar^2 - crosswind^2) - headwind, in report
+  !> mode; vbar - headwind in 1982 mode (FIDELITY F-12). Not positive when there is none.
+  pure real(dp) function ground_speed(pb, vbar, hwbar, xw2)
+    type(problem), intent(in) :: pb
+    real(dp), intent(in) :: vbar, hwbar, xw2
+    real(dp) :: x
+    if (pb%wind_triangle) then
+      x = vbar**2 - xw2
+      ground_speed = merge(sqrt(max(x, 0.0_dp)) - hwbar, -1.0_dp, x > 0.0_dp)
+    else
+      ground_speed = vbar - hwbar
+    end if
+  end function ground_speed
 
   !> Per-node quantities, once, before the dynamic program. A fitted temperature line can
   !> extrapolate to no air at all: that is an error naming the node.
@@ -152,11 +175,12 @@ contains
   pure subroutine move_burn(pb, k, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w, b, t, ok)
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
-    real(dp), intent(in) :: h1, v1, rho1, hw1, h2, v2, rho2, hw2, w
+    real(dp), intent(in) :: h1, v1, rho1, h2, v2, rho2, w
+    complex(dp), intent(in) :: hw1, hw2
     real(dp), intent(out) :: b, t
     logical, intent(out) :: ok
     real(dp) :: gs, dist
-    gs = 0.5_dp * (v1 + v2) - 0.5_dp * (hw1 + hw2)
+    gs = ground_speed(pb, 0.5_dp * (v1 + v2), 0.5_dp * (hw1%re + hw2%re), (0.5_dp * (hw1%im + hw2%im))**2)
     ok = gs > 0.0_dp
     if (.not. ok) then
       b = B_FORBIDDEN
@@ -251,7 +275,7 @@ contains
     integer(i8) :: nev
     real(dp) :: dist, h1, idle, a1, a2, k15
     real(dp), allocatable :: dh(:, :), slant(:, :), rs(:, :), inv_rs(:, :), hwbar(:, :), e16(:, :)
-    real(dp), allocatable :: e17(:, :), ffmax(:, :)
+    real(dp), allocatable :: e17(:, :), ffmax(:, :), xw2(:, :)
     integer, allocatable :: mtops(:), altf(:, :), velf(:, :)
     real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :)
     real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
@@ -274,7 +298,7 @@ contains
     k15 = pb%ac(15)
     a1 = pb%ac(15) * pb%ac(1) / 2.0_dp
     a2 = 2.0_dp * pb%ac(15) * pb%ac(2)
-    allocate (dh(nm, ilast), slant(nm, ilast), rs(nm, ilast), inv_rs(nm, ilast), hwbar(nm, ilast), &
+    allocate (dh(nm, ilast), slant(nm, ilast), rs(nm, ilast), inv_rs(nm, ilast), hwbar(nm, ilast), xw2(nm, ilast), &
       e16(nm, ilast), e17(nm, ilast), ffmax(nm, ilast), mtops(ilast), altf(nm, nn), velf(nm, nn))
     do i = 1, ilast
       h1 = pb%h(i, k - 1)
@@ -286,7 +310,8 @@ contains
         if (climb_allowed(pb, k, h1, pb%h(m, k))) mtops(i) = m
         rs(m, i) = 0.5_dp * (pb%rho(i, k - 1) + pb%rho(m, k)) * pb%ac(IX_SW)
         inv_rs(m, i) = 1.0_dp / rs(m, i)
-        hwbar(m, i) = 0.5_dp * (pb%hw_out(i, k - 1) + pb%hw_in(m, k))
+        hwbar(m, i) = 0.5_dp * (pb%hw_out(i, k - 1)%re + pb%hw_in(m, k)%re)
+        xw2(m, i) = (0.5_dp * (pb%hw_out(i, k - 1)%im + pb%hw_in(m, k)%im))**2
         e17(m, i) = exp(pb%ac(17) * 0.5_dp * (h1 + pb%h(m, k)))
         e16(m, i) = pb%ac(16) * e17(m, i)
         ffmax(m, i) = max_fuel_flow(0.5_dp * (h1 + pb%h(m, k)), merge(PHASE_CLIMB, PHASE_CRUISE, dh(m, i) > 0.0_dp), &
@@ -439,7 +464,7 @@ contains
       real(dp), intent(in) :: wmn, h1, vbar, vt, vt3, inv_vt, dke
       real(dp), intent(out) :: b, t, gs
       real(dp) :: fn
-      gs = vbar - hwbar(m, i)
+      gs = ground_speed(pb, vbar, hwbar(m, i), xw2(m, i))
       t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
       if (turboprop) then
         b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
@@ -523,7 +548,7 @@ contains
       real(dp), intent(out) :: best
       integer, intent(out) :: mb, nb
       integer :: m, n, c, mtop, m8
-      real(dp) :: okd, decd, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, fn, acc(8)
+      real(dp) :: okd, decd, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, fn, acc(8), gsm(nm)
       logical :: decel
       v1 = pb%v(j, k - 1)
       h1 = pb%h(i, k - 1)
@@ -537,10 +562,11 @@ contains
         do m = 1, mtop
           call lane(m, i, w(m, n, k), h1, vbar, vt, vt3, inv_vt, dke, burn(m, n), t, gs)
           tmax(m) = ffmax(m, i) * t
+          gsm(m) = gs
         end do
         ! 2a(2), (3), (5) and the ground speed as 0/1 factors (double lanes vectorise).
         do m = 1, mtop
-          okd = merge(1.0_dp, 0.0_dp, vbar - hwbar(m, i) > 0.0_dp) * wok(m, n) &   ! 2a(5)
+          okd = merge(1.0_dp, 0.0_dp, gsm(m) > 0.0_dp) * wok(m, n) &             ! 2a(5)
             * (1.0_dp - desc(m, i) * (1.0_dp - altd(m, n))) &                     ! 2a(2), F-16
             * (1.0_dp - decd * (1.0_dp - veld(m, n)))                             ! 2a(3), F-16
           nevacc(m) = nevacc(m) + okd
@@ -575,7 +601,7 @@ contains
               c = CUT_DECELERATION
             else if (m > mtop) then
               c = CUT_GRADIENT
-            else if (.not. (vbar - hwbar(m, i) > 0.0_dp)) then
+            else if (.not. (gsm(m) > 0.0_dp)) then
               c = CUT_GROUND_SPEED
             else if (burn(m, n) >= B_FORBIDDEN) then
               c = CUT_MAX_FLOW
@@ -678,7 +704,8 @@ contains
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
     integer :: k
-    real(dp) :: temp, hp, rho1, rho2, hwo1, hwi1, hwo2, hwi2
+    real(dp) :: temp, hp, rho1, rho2
+    complex(dp) :: hwo1, hwi1, hwo2, hwi2
     logical :: ok
     status = FP_OK
     message = ''

@@ -82,7 +82,8 @@ contains
     integer, intent(out) :: mv(:, :)
     integer(i8), intent(out) :: evals
     integer :: nk, np, q, id, a, b, s, a2, b2, alt(size(h, 1), size(h, 2)), vel(size(h, 1), size(h, 2))
-    real(dp) :: rho(size(h, 1), size(h, 2)), hwo(size(h, 1), size(h, 2)), hwi(size(h, 1), size(h, 2))
+    real(dp) :: rho(size(h, 1), size(h, 2))
+    complex(dp) :: hwo(size(h, 1), size(h, 2)), hwi(size(h, 1), size(h, 2))
     real(dp) :: temp, hp, bn, t, cand, dist
     logical :: ok
 

@@ -10,7 +10,7 @@ module fp_weather
 
   integer, parameter, public :: NCOEF = 6
 
-  public :: fit_waypoint, fit_waypoints, headwind, temperature_at, interpolate_coefficients
+  public :: fit_waypoint, fit_waypoints, headwind, crosswind, temperature_at, interpolate_coefficients
 
 contains
 
@@ -96,6 +96,17 @@ contains
     c8 = c(2) * cos(course_deg * DEG) + c(4) * sin(course_deg * DEG)
     headwind = c7 + c8 * h
   end function headwind
+
+  !> The wind's component across the course (kt, from the right positive) at density altitude
+  !> h: -C1 sin(course) + C3 cos(course) + (-C2 sin(course) + C4 cos(course)) h. Only the
+  !> wind triangle of A-13 needs it (FIDELITY F-12).
+  pure real(dp) function crosswind(c, course_deg, h)
+    real(dp), intent(in) :: c(NCOEF), course_deg, h
+    real(dp) :: s, co
+    s = sin(course_deg * DEG)
+    co = cos(course_deg * DEG)
+    crosswind = -c(1) * s + c(3) * co + (-c(2) * s + c(4) * co) * h
+  end function crosswind
 
   !> Temp_h = C5 + C6 h (deg F) at density altitude h.
   pure real(dp) function temperature_at(c, h)

@@ -1,6 +1,7 @@
 """The dynamic program of Section 4.3 against an independent brute force, and the matrix of
 Section 4.2 against the report's own rules."""
 
+import dataclasses
 import itertools
 import math
 
@@ -150,3 +151,20 @@ def test_mtow_warning():
     result = plan(_flight(landing_weight=12450.0))
     assert result.departure_weight > 12500.0
     assert result.mtow_exceeded
+
+
+def test_report_mode_ground_speed_is_the_wind_triangle_of_a13():
+    # Course 090, a 40 kt wind from the north at every altitude: no headwind at all, and by
+    # A-13 the ground speed is sqrt(V^2 - 40^2) (F-12). One segment (P = 2).
+    north = (Weather(5000.0, 0.0, 40.0, 41.0), Weather(25000.0, 0.0, 40.0, -30.0))
+    wps = (Waypoint(0.0, 90.0, 0.0, north), Waypoint(60.0, 90.0, 0.0, north))
+    flight = _flight(waypoints=wps, distance_nodes=2, mode="report",
+                     departure_altitude=5000.0, arrival_altitude=5000.0)
+    result = plan(flight)
+    v = (flight.departure_velocity + flight.arrival_velocity) / 2
+    gs = math.sqrt(v**2 - 40.0**2)
+    assert result.segment_time[0] == pytest.approx(60.0 * FT_PER_NMI / (gs * KT), rel=1e-12)
+    # The 1982 program flew the north component as a headwind here (F-11): 40 kt at node 1,
+    # none at the arrival, whose course is the last waypoint's 090.
+    old = plan(dataclasses.replace(flight, mode="1982"))
+    assert old.segment_time[0] == pytest.approx(60.0 * FT_PER_NMI / ((v - 20.0) * KT), rel=1e-12)
