@@ -169,8 +169,8 @@ contains
   end subroutine check_air
 
   !> The burn B (lb) and time T (s) of the segment from (h1, v1) at node k-1 to (h2, v2) at
-  !> node k at weight w, given the two nodes' densities and headwinds. Ground speed is the mean
-  !> TAS less the mean headwind (FIDELITY F-12); T is the slant distance over it (F-13);
+  !> node k at weight w, given the two nodes' densities and winds (headwind + i crosswind).
+  !> Ground speed by ground_speed (FIDELITY F-12); T is the slant distance over it (F-13);
   !> the burn is floored at idle flow (F-14). ok is false when the ground speed is not positive.
   pure subroutine move_burn(pb, k, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w, b, t, ok)
     type(problem), intent(in) :: pb
