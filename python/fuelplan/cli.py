@@ -86,6 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuelplan",
         description="Fuel-efficient flight planning after NASA CR-3533 (1982).")
+    from . import __version__
+
+    parser.add_argument("--version", action="version", version=f"fuelplan {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     p = sub.add_parser("replay", help="replay the Appendix D sample flight and compare it with Table D-1 (default)",
                        description="Run the Apple II session of Appendix D from its answers, print the "
