@@ -426,7 +426,7 @@ def render(res: dict) -> str:
     a("## 2. Fuel-burn evaluations per second on the dense grid")
     a("")
     d = res["dense"]
-    a(f"A synthetic 1,600 nmi route, 8 waypoints with winds and temperatures aloft at 3 to 5")
+    a("A synthetic 1,600 nmi route, 8 waypoints with winds and temperatures aloft at 3 to 5")
     a(f"altitudes (benchmarks/flights.py, seed 0, report mode), {d['grid']} nodes (M x N x P):")
     a(f"{d['candidate_moves']:.3g} candidate moves, of which the core evaluates {d['evals']} burns")
     a("(its own count, Plan.burn_evaluations: the burns computed after the sentinel, flag and")

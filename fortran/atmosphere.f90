@@ -4,12 +4,8 @@ module fp_atmosphere
   implicit none
   private
 
-  !> ISA sea-level density, slug/ft^3.
-  real(dp), parameter, public :: RHO0_ISA = 0.0023769_dp
-  !> Sea-level density of Table B-4's check (FIDELITY F-02).
-  real(dp), parameter, public :: RHO0_B4 = 0.002377_dp
 
-  public :: isa_density, density_a14, pressure_altitude_step5, temperature_isa
+  public :: isa_density, density_a14, pressure_altitude_step5
 
 contains
 
@@ -38,9 +34,4 @@ contains
     pressure_altitude_step5 = (temp_f - 59.0_dp) / (-0.003566_dp)
   end function pressure_altitude_step5
 
-  !> The standard temperature (deg F) that step 5 inverts.
-  pure real(dp) function temperature_isa(hp)
-    real(dp), intent(in) :: hp
-    temperature_isa = 59.0_dp - 0.003566_dp * hp
-  end function temperature_isa
 end module fp_atmosphere

@@ -11,8 +11,6 @@ module fp_kinds
   real(dp), parameter, public :: FT_PER_NMI = 6076.1155_dp
   !> One knot in ft/s, as the dynamic program and Table B-4 use it (FIDELITY F-01).
   real(dp), parameter, public :: FPS_PER_KT = FT_PER_NMI / 3600.0_dp
-  !> One knot in ft/s with the 6080 ft "nautical mile", as Table B-2 was computed (FIDELITY F-01).
-  real(dp), parameter, public :: FPS_PER_KT_6080 = 6080.0_dp / 3600.0_dp
   !> The kinetic-energy term's constants in the 1982 program: 1 kt = 1.68 ft/s and
   !> g = 32.17 ft/s^2 (FIDELITY F-28).
   real(dp), parameter, public :: KE_FPS_PER_KT_1982 = 1.68_dp

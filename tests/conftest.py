@@ -1,7 +1,6 @@
 """Shared test helpers. Tests run against the installed package; the golden files are read
 from the repository's fixtures/ folder (the same files the package ships)."""
 
-import csv
 import sys
 from pathlib import Path
 
@@ -13,12 +12,6 @@ else:  # pragma: no cover
     import tomli as tomllib
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
-
-
-def read_csv(path):
-    with open(path) as fh:
-        lines = [ln for ln in fh if ln.strip() and not ln.startswith("#")]
-    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(lines)]
 
 
 def read_toml(path):

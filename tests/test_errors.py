@@ -8,7 +8,7 @@ import pytest
 
 import fuelplan
 from fuelplan import FlightInputError, InfeasibleFlightError
-from fuelplan.flight import Flight, Waypoint, Weather, plan
+from fuelplan.flight import Waypoint, Weather, plan
 from fuelplan.flightfile import load_flight
 
 from conftest import FIXTURES

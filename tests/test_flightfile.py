@@ -7,7 +7,6 @@ import sys
 import pytest
 
 import fuelplan
-from fuelplan.flight import plan
 from fuelplan.flightfile import load_flight, parse_flight
 
 from conftest import FIXTURES

@@ -37,7 +37,7 @@ def flights(draw):
     wps = tuple(Waypoint(float(d), draw(st.floats(0.0, 360.0)), draw(st.floats(-20.0, 20.0)),
                          tuple(draw(st.lists(weather(), min_size=1, max_size=3)))) for d in dist)
     ceiling = draw(st.floats(12000.0, 30000.0))
-    vs, vne = aircraft["VS"], aircraft["VNE"]
+    vs = aircraft["VS"]
     return Flight(
         title="PROPERTY", aircraft=aircraft, service_ceiling=ceiling,
         departure_altitude=draw(st.floats(0.0, 8000.0)), departure_velocity=draw(st.floats(vs + 20, vs + 90)),
