@@ -96,6 +96,7 @@ py.install_sources(
   'python/fuelplan/export.py',
   'python/fuelplan/plots.py',
   'python/fuelplan/section7.py',
+  'python/fuelplan/winds.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

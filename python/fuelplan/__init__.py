@@ -7,6 +7,7 @@ from .flight import Flight, Plan, Update, UpdatedPath, Waypoint, Weather, plan
 from .flightfile import load_flight, parse_flight
 from .fuel import (density_from_temperature, idle_fuel_flow, isa_density, max_fuel_flow,
                    pressure_altitude, segment_burn)
+from .winds import Bulletin, Station, StationForecast, WindLevel, load_fb, read_fb, stations
 
 __version__ = "0.1.0"
 
@@ -17,4 +18,5 @@ __all__ = [
     "AircraftError", "FlightInputError", "FuelplanError", "InfeasibleFlightError",
     "density_from_temperature", "idle_fuel_flow", "isa_density", "max_fuel_flow",
     "pressure_altitude", "segment_burn",
+    "read_fb", "load_fb", "stations", "Bulletin", "Station", "StationForecast", "WindLevel",
 ]

@@ -1,4 +1,4 @@
-"""The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``."""
+"""The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``, ``winds``."""
 
 from __future__ import annotations
 
@@ -131,6 +131,9 @@ def build_parser() -> argparse.ArgumentParser:
     from .section7 import add_parsers  # compare-methods, fit-ridge (Section 7)
 
     add_parsers(sub)
+    from .winds import add_parser as add_winds_parser  # fuelplan winds BULLETIN (issue 17)
+
+    add_winds_parser(sub)
     return parser
 
 
