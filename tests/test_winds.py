@@ -437,3 +437,77 @@ def test_pacific_layout():
     assert _wind(hnl.level(24000)) == (250, 112, -21)      # 7512-21
     ito = b.stations["ITO"]
     assert ito.level(2000) is None and ito.level(3000).light_and_variable  # blanks, then 9900
+
+
+def test_two_bulletins_in_one_file():
+    text = FB31.read_text() + FB33.read_text()
+    with pytest.raises(FlightInputError, match="line 186.*second bulletin"):
+        read_fb(text, reference=date(2026, 4, 15))
+
+
+# --- an independent reading of every row --------------------------------------------------------
+
+def _by_tokens(row, levels=(3000, 6000, 9000, 12000, 18000, 24000, 30000, 34000, 39000)):
+    """A second decoder that ignores the columns: split the row on blanks and align the groups
+    to the right (blanks are only ever the lowest levels), then apply the pack's rules."""
+    tokens = row.split()
+    out = {}
+    for alt, g in zip(levels[len(levels) - len(tokens) + 1:], tokens[1:]):
+        dd, ss = int(g[:2]), int(g[2:4])
+        rest = g[4:]
+        temp = None if not rest else (int(rest) if rest[0] in "+-" else -int(rest))
+        if dd == 99:
+            out[alt] = (0.0, 0.0, temp)
+        elif dd > 50:
+            out[alt] = ((dd - 50) * 10.0, ss + 100.0, temp)
+        else:
+            out[alt] = (dd * 10.0, float(ss), temp)
+    return out
+
+
+@pytest.mark.parametrize("path", [FB31, FB33, FB35])
+def test_every_row_agrees_with_a_token_reading(path):
+    b = load_fb(path)
+    rows = [ln for ln in path.read_text().splitlines()[8:] if ln.strip()]
+    assert len(rows) == 176
+    for row in rows:
+        st = b.stations[row[:3]]
+        assert {lv.altitude_ft: _wind(lv) for lv in st.levels} == _by_tokens(row), row
+
+
+# --- a round trip through an encoder written from the rules -------------------------------------
+
+from hypothesis import given, strategies as st  # noqa: E402
+
+
+def _encode(direction, speed, temp, alt):
+    if speed == 0:
+        g = "9900"
+    elif speed >= 100:
+        g = f"{direction // 10 + 50:02d}{min(speed, 199) - 100:02d}"
+    else:
+        g = f"{direction // 10:02d}{speed:02d}"
+    if temp is None:
+        return g
+    return g + (f"{-temp:02d}" if alt > 24000 else f"{temp:+03d}")
+
+
+@given(direction=st.integers(1, 36).map(lambda d: 10 * d), speed=st.integers(0, 199),
+       temp=st.integers(-70, 30), level=st.integers(1, 8))
+def test_round_trip(direction, speed, temp, level):
+    layout = ((3000, 4, 8), (6000, 9, 16), (9000, 17, 24), (12000, 25, 32), (18000, 33, 40),
+              (24000, 41, 48), (30000, 49, 55), (34000, 56, 62), (39000, 63, 69))
+    alt = layout[level][0]
+    if alt > 24000:
+        temp = -abs(temp)
+    groups = ["2018"] + [_encode(250, 30, -10 if a > 24000 else 5, a) for a, _, _ in layout[1:]]
+    groups[level] = _encode(direction, speed, temp, alt)
+    row = "MEM" + "".join(f" {g:<{b - a}}" for (_, a, b), g in zip(layout, groups))
+    text = _header("FBUS31 KWNO 151359", "151200", "151800", "1400-2100").replace(MEM, row)
+    lv = read_fb(text, reference=date(2026, 4, 15)).stations["MEM"].level(alt)
+    if speed == 0:
+        assert lv.light_and_variable and (lv.direction_deg, lv.speed_kt) == (0, 0)
+    else:
+        assert (lv.direction_deg, lv.speed_kt) == (direction, speed)
+        assert lv.speed_at_least == (speed == 199)
+    assert lv.temperature_c == temp

@@ -463,6 +463,9 @@ def read_fb(text: str, source: str = "<bulletin>", *,
             break
         if _FT.match(line):  # a second table (some products repeat the FT line)
             continue
+        if _HEADING.match(line.strip()) or line.strip() == "000":
+            raise FlightInputError(f"{where}: a second bulletin starts here; give one bulletin "
+                                   f"a file")
         rows_station = line[:3]
         if not _STATION.match(rows_station) or (len(line) > 3 and line[3] != " "):
             raise FlightInputError(f"{where}: {line[:12]!r}... is not a station row "
