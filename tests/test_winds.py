@@ -223,6 +223,13 @@ def test_month_and_year_across_the_new_year():
     assert b.use_from == datetime(2027, 1, 1, 2, tzinfo=UTC)
 
 
+def test_temps_negative_default_when_the_header_omits_it():
+    text = _header("FBUS31 KWNO 151359", "151200", "151800", "1400-2100").replace(". TEMPS NEG ABV 24000", "")
+    b = read_fb(text, reference=date(2026, 4, 15))
+    assert b.temps_negative_above_ft == 24000
+    assert _wind(b.stations["MEM"].level(30000)) == (230, 67, -38)     # 236738
+
+
 def test_reference_from_the_file_name_or_given():
     text = FB31.read_text()
     assert read_fb(text, "fb.txt", reference=date(2026, 6, 10)).issued.month == 6

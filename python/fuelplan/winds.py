@@ -438,12 +438,12 @@ def read_fb(text: str, source: str = "<bulletin>", *,
         if not line.strip():
             continue
         if layout is None:
+            if (n := _NEG.search(line)):  # TEMPS NEG ABV 24000, on the VALID line or its own
+                neg_above = float(n[1])
             if (m := _BASED.match(line)):
                 data_time = _resolve_day(m[1], issued, where + " (DATA BASED ON)")
             elif (m := _VALID.match(line)):
                 valid_line = (i, m)
-                if (n := _NEG.search(m[4])):
-                    neg_above = float(n[1])
             elif _FT.match(line):
                 levels = tuple(int(x) for x in line.split()[1:] if x.isdigit())
                 if levels not in _BY_LEVELS or len(levels) != len(line.split()) - 1:
