@@ -518,3 +518,9 @@ def test_round_trip(direction, speed, temp, level):
         assert (lv.direction_deg, lv.speed_kt) == (direction, speed)
         assert lv.speed_at_least == (speed == 199)
     assert lv.temperature_c == temp
+
+
+def test_station_row_before_the_ft_line():
+    text = FB31.read_text().replace("FT  3000    6000    9000   12000   18000   24000  30000  34000  39000\n", "")
+    with pytest.raises(FlightInputError, match=r"line 8 \(ABI\): a station row before the FT line"):
+        read_fb(text, reference=date(2026, 4, 15))

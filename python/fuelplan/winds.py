@@ -312,7 +312,9 @@ LAYOUTS: dict[str, tuple[tuple[float, int, int], ...]] = {
                 (9000, 32, 39), (12000, 40, 47), (15000, 48, 55), (18000, 56, 63),
                 (24000, 64, 71)),
 }
-_BY_LEVELS = {tuple(int(a) for a, _, _ in cols): name for name, cols in LAYOUTS.items()}
+_LEVELS = {name: tuple(int(a) for a, _, _ in cols) for name, cols in LAYOUTS.items()}
+_BY_LEVELS = {levels: name for name, levels in _LEVELS.items()}
+_ROW_LIKE = re.compile(r"^[A-Z0-9]{3}( +[0-9]{4}([+-]?[0-9]{2})?)+$")
 
 _HEADING = re.compile(r"^(FB[A-Z]{2}\d{2})\s+([A-Z]{4})\s+(\d{6})(\s+[A-Z]{3})?\s*$")
 _BASED = re.compile(r"^DATA BASED ON\s+(\d{6})Z\s*$")
@@ -445,23 +447,20 @@ def read_fb(text: str, source: str = "<bulletin>", *,
             elif (m := _VALID.match(line)):
                 valid_line = (i, m)
             elif _FT.match(line):
-                levels = tuple(int(x) for x in line.split()[1:] if x.isdigit())
-                if levels not in _BY_LEVELS or len(levels) != len(line.split()) - 1:
-                    raise FlightInputError(f"{where}: the FT line's levels {line.split()[1:]} "
-                                           f"match no known FB layout (CONUS/Alaska, Hawaii/Pacific)")
-                layout = LAYOUTS[_BY_LEVELS[levels]]
+                layout = _layout(line, where)
                 if valid_line is None:
                     raise FlightInputError(f"{where}: the FT line comes before any "
                                            f"'VALID ddhhmmZ FOR USE hhmm-hhmmZ' line")
             elif re.match(r"^FD\w+$", line.strip()):
                 product = line.strip()
-            elif _STATION.match(line[:3]) and (len(line) == 3 or line[3] == " "):
+            elif _ROW_LIKE.match(line):
                 raise FlightInputError(f"{where} ({line[:3]}): a station row before the FT "
                                        f"line that names the levels")
             continue
         if line.strip() == "$$" or line.startswith("NNNN"):
             break
-        if _FT.match(line):  # a second table (some products repeat the FT line)
+        if _FT.match(line):  # a second table: its own levels
+            layout = _layout(line, where)
             continue
         if _HEADING.match(line.strip()) or line.strip() == "000":
             raise FlightInputError(f"{where}: a second bulletin starts here; give one bulletin "
@@ -518,6 +517,17 @@ def read_fb(text: str, source: str = "<bulletin>", *,
                     source=source, data_time=data_time, heading=hm[0], product=product,
                     levels_ft=tuple(float(a) for a, _, _ in layout),
                     temps_negative_above_ft=neg_above)
+
+
+def _layout(line: str, where: str) -> tuple[tuple[float, int, int], ...]:
+    """The columns of the FT line's levels (LAYOUTS)."""
+    words = line.split()[1:]
+    levels = tuple(int(x) for x in words if x.isdigit())
+    if levels not in _BY_LEVELS or len(levels) != len(words):
+        raise FlightInputError(f"{where}: the FT line's levels {words} match no known FB "
+                               f"layout (CONUS/Alaska {list(_LEVELS['conus'])}, Hawaii/Pacific "
+                               f"{list(_LEVELS['pacific'])})")
+    return LAYOUTS[_BY_LEVELS[levels]]
 
 
 def _window(start: str, end: str, valid: datetime, where: str) -> tuple[datetime, datetime]:
