@@ -85,6 +85,7 @@ py.install_sources(
   'python/fuelplan/__init__.py',
   'python/fuelplan/_data.py',
   'python/fuelplan/errors.py',
+  'python/fuelplan/_extras.py',
   'python/fuelplan/aircraft.py',
   'python/fuelplan/fuel.py',
   'python/fuelplan/tables.py',

@@ -1,22 +1,28 @@
 """fuelplan: the fuel-efficient flight planning aid of NASA CR-3533 (Collins, Haines and
 Wales, MITRE, 1982), with its dynamic program and fuel model in a compiled Fortran core."""
 
+from importlib import metadata as _metadata
+
 from .aircraft import Aircraft, available_aircraft, load_aircraft
-from .errors import AircraftError, FlightInputError, FuelplanError, InfeasibleFlightError
+from .errors import (AircraftError, FlightInputError, FuelplanError, InfeasibleFlightError,
+                     MissingExtraError)
 from .flight import Flight, Plan, Update, UpdatedPath, Waypoint, Weather, plan
-from .flightfile import load_flight, parse_flight
+from .flightfile import FlightFile, load_flight, load_flight_file, parse_flight, parse_flight_file
 from .fuel import (density_from_temperature, idle_fuel_flow, isa_density, max_fuel_flow,
                    pressure_altitude, segment_burn)
 from .winds import Bulletin, Station, StationForecast, WindLevel, load_fb, read_fb, stations
 
-__version__ = "0.1.0"
+try:  # the one source of the version is meson.build (pyproject.toml: dynamic = ["version"])
+    __version__ = _metadata.version("fuelplan")
+except _metadata.PackageNotFoundError:  # pragma: no cover (a source tree not installed)
+    __version__ = "unknown"
 
 __all__ = [
     "Flight", "Plan", "Update", "UpdatedPath", "Waypoint", "Weather", "plan",
-    "load_flight", "parse_flight",
+    "FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file",
     "Aircraft", "available_aircraft", "load_aircraft",
     "AircraftError", "FlightInputError", "FuelplanError", "InfeasibleFlightError",
-    "density_from_temperature", "idle_fuel_flow", "isa_density", "max_fuel_flow",
+    "MissingExtraError", "density_from_temperature", "idle_fuel_flow", "isa_density", "max_fuel_flow",
     "pressure_altitude", "segment_burn",
     "read_fb", "load_fb", "stations", "Bulletin", "Station", "StationForecast", "WindLevel",
 ]

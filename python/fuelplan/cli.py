@@ -1,4 +1,10 @@
-"""The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``, ``winds``."""
+"""The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``,
+``compare-methods``, ``fit-ridge``, ``winds``.
+
+Every command is a ``_cmd_*`` function here and a parser in :func:`build_parser`; it calls the
+model (flight.py, section7.py, ...), then prints through report.py (text) or export.py
+(JSON/CSV/TOML), and draws through plots.py last, after the report has been printed.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +12,7 @@ import argparse
 import dataclasses
 import json
 import sys
+from pathlib import Path
 
 from .errors import FuelplanError
 
@@ -22,7 +29,8 @@ def _cmd_tables(args) -> int:
 
 
 def _cmd_replay(args) -> int:
-    from .replay import plan_json, replay
+    from .export import plan_json
+    from .replay import replay
 
     result, printout, comparison = replay(args.answers, mode=args.mode)
     if args.json:
@@ -52,34 +60,119 @@ def _cmd_apple2(args) -> int:
     return 0
 
 
-def _cmd_plan(args) -> int:
-    from . import report
-    from .flight import plan
-    from .flightfile import flight_updates, load_flight
-    from .replay import plan_json
+def _plot_file(args) -> Path | None:
+    """The --plot file, its suffix checked before any work is done."""
+    if not getattr(args, "plot", None):
+        return None
+    from .plots import _check_suffix
 
-    flight = load_flight(args.flight)
-    updates, departure_weight = flight_updates(flight)
+    path = Path(args.plot)
+    _check_suffix(path)
+    return path
+
+
+def _cmd_plan(args) -> int:
+    from . import export, report
+    from .flight import plan
+    from .flightfile import load_flight_file
+
+    plot = _plot_file(args)
+    file = load_flight_file(args.flight)
+    flight = file.flight
     if args.mode:
         flight = dataclasses.replace(flight, mode=args.mode)
     if args.method == "restricted-move":  # Section 7 (python/fuelplan/section7.py)
-        from .section7 import cli_plan
-
-        return cli_plan(args, flight)
-    result = plan(flight, updates=updates, departure_weight=departure_weight)
-    if args.plot:
-        from .plots import plot_plan
-
-        plot_plan(result, args.plot)
+        return _plan_restricted_move(args, flight, plot)
+    result = plan(flight, updates=file.updates, departure_weight=file.departure_weight)
     if args.json:
-        print(json.dumps(plan_json(result), indent=1))
+        print(json.dumps(export.plan_json(result), indent=1))
     elif args.csv:
-        from .export import plan_csv
-
-        print(plan_csv(result), end="")
+        print(export.plan_csv(result), end="")
     else:
         print(report.full_report(result), end="")
+    if plot:
+        from .plots import plot_plan
+
+        sys.stdout.flush()
+        plot_plan(result, plot)
     return 0
+
+
+def _plan_restricted_move(args, flight, plot: Path | None) -> int:
+    """`fuelplan plan FLIGHT --method restricted-move`."""
+    import numpy as np
+
+    from . import export, report
+    from .section7 import ComparisonRow, MethodComparison, plan_restricted_move
+
+    result = plan_restricted_move(flight, args.plane)
+    if args.json:
+        print(json.dumps(export.restricted_json(result), indent=1))
+    elif args.csv:
+        print(export.restricted_csv(result), end="")
+    else:
+        print(report.restricted_report(result), end="")
+    if plot:
+        from .plots import plot_profiles
+
+        row = ComparisonRow("restricted move", result.fuel, float(np.sum(result.segment_burn)),
+                            result.time, result.burn_evaluations, "", result.distance_nodes,
+                            result.density_altitude, result.tas)
+        sys.stdout.flush()
+        plot_profiles(MethodComparison(flight, [row]), plot)
+    return 0
+
+
+def _cmd_compare(args) -> int:
+    from . import export, report
+    from .flightfile import load_flight
+    from .section7 import compare_methods
+
+    plot = _plot_file(args)
+    flight = load_flight(args.flight)
+    cmp = compare_methods(flight, args.plane, profile=args.profile)
+    if args.json:
+        print(json.dumps(export.method_comparison_json(cmp), indent=1))
+    else:
+        print(report.method_comparison_report(cmp), end="")
+    if plot:
+        from .plots import plot_profiles
+
+        sys.stdout.flush()
+        plot_profiles(cmp, plot, profile=args.profile)
+    return 0
+
+
+def _cmd_fit(args) -> int:
+    from . import export, report
+    from .section7 import fit_ridge
+
+    nk, np_ = args.plane
+    if nk != np_:
+        raise FuelplanError(f"--plane: {nk}x{np_}: the ridge fit needs a square plane (NxN)")
+    fit = fit_ridge(args.table, trip_distance=args.trip, points=args.points, plane=nk)
+    if args.toml:
+        print(export.ridge_toml(fit, source=f"fitted by `fuelplan fit-ridge` to {Path(args.table).name}"), end="")
+    else:
+        print(report.ridge_fit_report(fit), end="")
+    return 0
+
+
+def _plane(text: str) -> tuple[int, int]:
+    """--plane NKxNP (or N for N x N): the restricted-move plane of Section 7, in nodes."""
+    try:
+        parts = [int(x) for x in text.lower().split("x")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not NKxNP, e.g. 10x10") from None
+    if len(parts) == 1:
+        parts *= 2
+    if len(parts) != 2 or min(parts) < 2:
+        raise argparse.ArgumentTypeError(f"{text!r}: a plane of NKxNP nodes, each 2 at least")
+    return parts[0], parts[1]
+
+
+#: --plane has one meaning in every command: the restricted-move plane (I_k x I_p nodes).
+_PLANE_HELP = "the restricted-move plane of Section 7, NKxNP nodes or N for NxN (default 10x10)"
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -115,10 +208,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", choices=["1982", "report"], help="override the file's mode")
     p.add_argument("--method", choices=["section4", "restricted-move"], default="section4",
                    help="the Section 4 dynamic program (default) or Section 7's restricted-move technique")
+    p.add_argument("--plane", type=_plane, default=(10, 10), metavar="NKxNP",
+                   help=_PLANE_HELP + "; with --method restricted-move only")
     out = p.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="print the plan as JSON (the schema of replay --json)")
     out.add_argument("--csv", action="store_true", help="print the path and segments as CSV")
-    p.add_argument("--plot", metavar="FILE", help="also draw the profile, speed and fuel map to FILE (.png or .svg)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw the profile, speed and fuel map to FILE (.png or .svg; needs fuelplan[plot])")
     p.set_defaults(func=_cmd_plan)
 
     p = sub.add_parser("tables", help="reproduce the fuel-model accuracy checks, Tables B-2 and B-4",
@@ -128,9 +224,34 @@ def build_parser() -> argparse.ArgumentParser:
                    help="print a JSON list of rows (table, rpm, mp, h, v, fb_ref, fb_cal_printed, fb_cal)")
     p.set_defaults(func=_cmd_tables)
 
-    from .section7 import add_parsers  # compare-methods, fit-ridge (Section 7)
+    p = sub.add_parser("compare-methods", help="Section 4 against Section 7's restricted-move planner",
+                       description="Plan a flight file with the Section 4 dynamic program and with the "
+                       "restricted-move technique of Section 7 (without and with Section 4.3's "
+                       "constraints) and compare fuel (lb), time (min), path and fuel-burn calculations.")
+    p.add_argument("flight", help="the flight file, e.g. fixtures/flights/handbook_300nmi.toml")
+    p.add_argument("--plane", type=_plane, default=(10, 10), metavar="NKxNP", help=_PLANE_HELP)
+    p.add_argument("--profile", metavar="CSV",
+                   help="also fly this handbook table's profile through the fuel model")
+    p.add_argument("--plot", metavar="FILE",
+                   help="draw both profiles on one picture (.png or .svg; needs fuelplan[plot])")
+    p.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    p.set_defaults(func=_cmd_compare)
 
-    add_parsers(sub)
+    from .section7 import HANDBOOK_TABLE
+
+    p = sub.add_parser("fit-ridge", help="fit the ridge constants of Appendix E.3.2 to a handbook table",
+                       description="Least-squares fit of the Section 7 altitude and velocity ridge "
+                       "constants to a pilot's handbook climb/cruise/descent table (E.3.1), with residuals.")
+    p.add_argument("table", nargs="?", default=str(HANDBOOK_TABLE),
+                   help="a CSV with distance_nmi, altitude_ft, velocity_kt (default: the E.3.1 table)")
+    p.add_argument("--trip", type=float, default=None, help="trip distance, nmi (default: the last row)")
+    p.add_argument("--points", type=int, default=19, help="number of I_d points (default 19)")
+    p.add_argument("--plane", type=_plane, default=(10, 10), metavar="N",
+                   help="the restricted-move plane the constants are scaled to, N for NxN nodes "
+                   "(square; default 10)")
+    p.add_argument("--toml", action="store_true", help="print the [ridge] table of an aircraft file")
+    p.set_defaults(func=_cmd_fit)
+
     from .winds import add_parser as add_winds_parser  # fuelplan winds BULLETIN (issue 17)
 
     add_winds_parser(sub)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 __all__ = ["FuelplanError", "FlightInputError", "AircraftError", "InfeasibleFlightError",
-           "check_status"]
+           "MissingExtraError", "check_status"]
 
 
 class FuelplanError(Exception):
@@ -20,6 +20,11 @@ class AircraftError(FlightInputError):
 
 class InfeasibleFlightError(FuelplanError):
     """No path through the node matrix satisfies the constraints of Section 4.3."""
+
+
+class MissingExtraError(FuelplanError, ImportError):
+    """An optional extra (``fuelplan[plot]``, ``fuelplan[dataframe]``) is not installed; the
+    message names the extra to install."""
 
 
 # The codes of fortran/status.f90.

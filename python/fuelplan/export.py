@@ -1,4 +1,6 @@
-"""CSV of a plan: one row per distance node, with the segment that leaves it."""
+"""Files a plan is written to: JSON and CSV of a Section 4 plan (one row per distance node,
+with the segment that leaves it), JSON and CSV of a Section 7 restricted-move plan, the JSON of
+a comparison of the planners, and the ``[ridge]`` TOML table of a ridge fit."""
 
 from __future__ import annotations
 
@@ -6,8 +8,10 @@ import csv
 import io
 
 from .flight import Plan
+from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 
-__all__ = ["plan_csv"]
+__all__ = ["plan_json", "plan_csv", "restricted_json", "restricted_csv", "method_comparison_json",
+           "ridge_toml"]
 
 COLUMNS = ["node", "distance_nmi", "altitude_node", "velocity_node", "density_altitude_ft",
            "pressure_altitude_ft", "tas_kt", "weight_lb", "iop", "iflag", "segment_burn_lb",
@@ -37,3 +41,91 @@ def plan_csv(plan: Plan) -> str:
                     "" if last else f"{upd.segment_burn[k]:.4f}"]
         writer.writerow(row)
     return out.getvalue()
+
+
+def plan_json(plan: Plan) -> dict:
+    """The JSON of ``fuelplan replay --json`` and ``fuelplan plan --json``."""
+    p = len(plan.distance_nodes)
+    out = {
+        "title": plan.flight.title,
+        "mode": plan.flight.mode,
+        "path": [{"distance": float(plan.distance_nodes[k]),
+                  "altitude_node": int(plan.altitude_index[k]),
+                  "velocity_node": int(plan.velocity_index[k]),
+                  "density_altitude": float(plan.density_altitude[k]),
+                  "pressure_altitude": float(plan.pressure_altitude[k]),
+                  "tas": float(plan.tas[k])} for k in range(p)],
+        "segments": [{"d1": float(plan.distance_nodes[k]), "d2": float(plan.distance_nodes[k + 1]),
+                      "v1": float(plan.tas[k]), "v2": float(plan.tas[k + 1]),
+                      "h1": float(plan.pressure_altitude[k]), "h2": float(plan.pressure_altitude[k + 1]),
+                      "burn": float(plan.segment_burn[k]), "time": float(plan.segment_time[k])}
+                     for k in range(p - 1)],
+        "arrival_weight": plan.arrival_weight,
+        "departure_weight": plan.departure_weight,
+        "mtow_exceeded": plan.mtow_exceeded,
+        "burn_evaluations": plan.burn_evaluations,
+        "iop": [int(x) for x in plan.iop_path],
+        "iflag": [int(x) for x in plan.iflag_path],
+    }
+    if plan.updated is not None:
+        u = plan.updated
+        out["updated"] = {
+            "departure_weight": u.departure_weight,
+            "arrival_weight": u.arrival_weight,
+            "updates": [{"node": x.node, "weight": x.weight, "altitude": x.altitude,
+                         "velocity": x.velocity} for x in u.updates],
+            "segments": [{"d1": float(plan.distance_nodes[k]), "d2": float(plan.distance_nodes[k + 1]),
+                          "v1": float(u.tas[k]), "v2": float(u.tas[k + 1]),
+                          "h1": float(u.pressure_altitude[k]), "h2": float(u.pressure_altitude[k + 1]),
+                          "burn": float(u.segment_burn[k]), "weight_end": float(u.weight[k + 1])}
+                         for k in range(p - 1)],
+        }
+    return out
+
+
+def restricted_json(result: RestrictedPlan) -> dict:
+    """The JSON of ``fuelplan plan --method restricted-move --json``."""
+    return {"method": "restricted-move", "constrained": result.constrained,
+            "plane": list(result.W.shape), "departure_weight": result.departure_weight,
+            "arrival_weight": result.arrival_weight, "fuel": result.fuel, "time": result.time,
+            "moves": result.moves, "burn_evaluations": result.burn_evaluations,
+            "mtow_exceeded": result.mtow_exceeded, "ridge": result.ridge,
+            "path": [{"i_d": k + 1, "i_k": int(result.k_index[k]), "i_p": int(result.p_index[k]),
+                      "distance": float(result.distance_nodes[k]),
+                      "density_altitude": float(result.density_altitude[k]),
+                      "pressure_altitude": float(result.pressure_altitude[k]),
+                      "tas": float(result.tas[k]), "weight": float(result.weight[k])}
+                     for k in range(len(result.distance_nodes))],
+            "segment_burn": result.segment_burn.tolist(), "segment_time": result.segment_time.tolist()}
+
+
+def restricted_csv(result: RestrictedPlan) -> str:
+    """The restricted-move path as CSV, one row per diagonal I_d."""
+    rows = ["i_d,i_k,i_p,distance_nmi,density_altitude_ft,pressure_altitude_ft,tas_kt,weight_lb,burn_to_next_lb"]
+    for k in range(len(result.distance_nodes)):
+        burn = f"{result.segment_burn[k]:.6f}" if k < len(result.segment_burn) else ""
+        rows.append(f"{k + 1},{result.k_index[k]},{result.p_index[k]},{result.distance_nodes[k]:.6f},"
+                    f"{result.density_altitude[k]:.4f},{result.pressure_altitude[k]:.4f},{result.tas[k]:.4f},"
+                    f"{result.weight[k]:.6f},{burn}")
+    return "\n".join(rows) + "\n"
+
+
+def method_comparison_json(cmp: MethodComparison) -> dict:
+    """The JSON of ``fuelplan compare-methods --json``."""
+    def arr(x):
+        return None if x is None else [float(v) for v in x]
+    return {"flight": cmp.flight.title,
+            "rows": [{"name": r.name, "fuel": r.fuel, "forward_fuel": r.forward, "time": r.time,
+                      "burn_evaluations": r.evaluations, "structure": r.structure, "note": r.note,
+                      "distance": arr(r.distance), "density_altitude": arr(r.altitude), "tas": arr(r.tas)}
+                     for r in cmp.rows]}
+
+
+def ridge_toml(fit: RidgeFit, source: str = "") -> str:
+    """The ``[ridge]`` table of an aircraft file for a fit."""
+    lines = ["[ridge]"]
+    if source:
+        lines.append(f'source = "{source}"')
+    for name, value in fit.constants.items():
+        lines.append(f"{name} = {value:.8g}")
+    return "\n".join(lines) + "\n"

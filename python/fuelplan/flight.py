@@ -9,7 +9,7 @@ validates the shape of the inputs and presents the results.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Sequence, Union
 
 import numpy as np
@@ -18,12 +18,39 @@ from . import _wrapped
 from .aircraft import Aircraft, load_aircraft
 from .errors import FlightInputError, check_status
 
-__all__ = ["Weather", "Waypoint", "Flight", "Update", "Plan", "UpdatedPath", "plan", "MODES"]
+__all__ = ["Weather", "Waypoint", "Flight", "Update", "Plan", "UpdatedPath", "plan", "MODES",
+           "W_UNREACHABLE"]
 
 _api = _wrapped.Fuelplan_Api
 
 #: The two modes (docs/fidelity.md): what the 1982 program did, and what the report says.
 MODES = {"1982": 1, "report": 2}
+
+#: Section 4.3 step 2a(5): a node weight W above this (lb) marks a node that cannot be
+#: reached. The core's W_UNREACHABLE (fortran/kinds.f90); the one Python copy, used by
+#: every user-facing view that shows such a node as NaN.
+W_UNREACHABLE = 90000.0
+
+
+def readonly(array) -> np.ndarray:
+    """``array`` as a numpy array that cannot be written (results are read-only)."""
+    array = np.asarray(array)
+    array.flags.writeable = False
+    return array
+
+
+def freeze_arrays(obj) -> None:
+    """Make every numpy array field of the dataclass ``obj`` read-only."""
+    for f in fields(obj):
+        value = getattr(obj, f.name)
+        if isinstance(value, np.ndarray):
+            object.__setattr__(obj, f.name, readonly(value))
+
+
+def unreachable_as_nan(W: np.ndarray) -> np.ndarray:
+    """A read-only copy of a node-weight array with every unreachable node (W above
+    :data:`W_UNREACHABLE`, the core's sentinel) as NaN."""
+    return readonly(np.where(W > W_UNREACHABLE, np.nan, W))
 
 
 def _number(field_name: str, value, *, positive: bool = False) -> float:
@@ -164,6 +191,9 @@ class UpdatedPath:
     segment_time: np.ndarray
     weight: np.ndarray
 
+    def __post_init__(self):
+        freeze_arrays(self)
+
     @property
     def arrival_weight(self) -> float:
         return float(self.weight[-1])
@@ -171,7 +201,12 @@ class UpdatedPath:
 
 @dataclass(frozen=True)
 class Plan:
-    """The result of :func:`plan`. Node indices are numbered from 1, as the report does."""
+    """The result of :func:`plan`. Node indices are numbered from 1, as the report does.
+
+    Every array is read-only. ``W``, ``IOP`` and ``IFLAG`` are the core's arrays as the
+    report defines them, sentinels included (W above 90,000 lb where a node cannot be
+    reached), for fidelity work; :attr:`node_weight` and :attr:`fuel_to_destination` are the
+    user-facing views, NaN where a node cannot be reached."""
 
     flight: Flight
     altitude_nodes: np.ndarray   #: H_i, density altitude ft
@@ -192,6 +227,14 @@ class Plan:
     two_percent_kept: int        #: states where the 2% rule kept the constant move
     mtow_exceeded: bool          #: E.1.3 item 9
     updated: UpdatedPath | None = None
+
+    def __post_init__(self):
+        freeze_arrays(self)
+
+    @property
+    def node_weight(self) -> np.ndarray:
+        """W(i,j,k) (lb), NaN where the node cannot be reached (the core's sentinel)."""
+        return unreachable_as_nan(self.W)
 
     @property
     def departure_weight(self) -> float:
@@ -217,16 +260,17 @@ class Plan:
     @property
     def fuel_to_destination(self) -> np.ndarray:
         """W(i,j,k) less the landing weight (lb); NaN where the node cannot be reached."""
-        fuel = self.W - self.arrival_weight
-        return np.where(self.W > 90000.0, np.nan, fuel)
+        return readonly(self.node_weight - self.arrival_weight)
 
     def update(self, updates: Sequence[Update] = (), departure_weight: float | None = None) -> UpdatedPath:
         """Section 5: recompute the burn along the path with the given updates."""
         return plan(self.flight, updates=updates, departure_weight=departure_weight).updated
 
     def to_dataframe(self):
-        """The path as a pandas DataFrame (pandas must be installed)."""
-        import pandas as pd
+        """The path as a pandas DataFrame (the optional extra ``fuelplan[dataframe]``)."""
+        from ._extras import require
+
+        pd = require("pandas", "dataframe", "Plan.to_dataframe()")
 
         return pd.DataFrame({
             "distance": self.distance_nodes, "altitude_node": self.altitude_index,
@@ -300,7 +344,14 @@ def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float
     check_status(status, message)
     updated = None
     if updates or departure_weight is not None:
-        updated = UpdatedPath(tuple(u if isinstance(u, Update) else Update(**u) for u in updates),
-                              float(upd[3][0]), upd[0], upd[2], upd[1], upd_seg[0], upd_seg[1], upd[3])
-    return Plan(flight, alt, vel, dist, W, IOP, IFLAG, ipath, jpath, path[0], path[2], path[1],
-                seg[0], seg[1], path[3], int(evals), int(n2pct), bool(mtow), updated)
+        updated = UpdatedPath(
+            updates=tuple(u if isinstance(u, Update) else Update(**u) for u in updates),
+            departure_weight=float(upd[3][0]), density_altitude=upd[0], pressure_altitude=upd[2],
+            tas=upd[1], segment_burn=upd_seg[0], segment_time=upd_seg[1], weight=upd[3])
+    return Plan(
+        flight=flight, altitude_nodes=alt, velocity_nodes=vel, distance_nodes=dist,
+        W=W, IOP=IOP, IFLAG=IFLAG, altitude_index=ipath, velocity_index=jpath,
+        density_altitude=path[0], pressure_altitude=path[2], tas=path[1],
+        segment_burn=seg[0], segment_time=seg[1], weight=path[3],
+        burn_evaluations=int(evals), two_percent_kept=int(n2pct), mtow_exceeded=bool(mtow),
+        updated=updated)

@@ -2,18 +2,23 @@
 
 A file with an unknown key, a missing key, or a value of the wrong type or sign is refused
 with a :class:`~fuelplan.FlightInputError` naming the key and its line.
+
+A file holds a flight and, optionally, Section 5 updates and a new departure weight:
+:func:`load_flight_file` returns all three as a :class:`FlightFile`; :func:`load_flight`
+returns the :class:`~fuelplan.Flight` alone (and drops nothing the flight itself holds).
 """
 
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from pathlib import Path
 
 from .aircraft import load_aircraft, tomllib
 from .errors import FlightInputError
-from .flight import Flight, Update, Waypoint, Weather
+from .flight import Flight, Plan, Update, Waypoint, Weather, plan
 
-__all__ = ["load_flight", "parse_flight"]
+__all__ = ["FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file"]
 
 _NUM = (int, float)
 # key: (required, types, sign) where sign is None, "positive" or "nonnegative"
@@ -91,8 +96,24 @@ def _nodes(value, key: str, lines: _Lines):
     return value
 
 
-def parse_flight(text: str, source: str = "<flight>", base: Path | None = None) -> Flight:
-    """A :class:`Flight` from the text of a flight file."""
+@dataclass(frozen=True)
+class FlightFile:
+    """What a flight file holds: the flight, its ``[[updates]]`` (Section 5, E.1.2 item 17)
+    and its ``departure_weight`` (lb; None when the file gives none)."""
+
+    flight: Flight
+    updates: tuple[Update, ...] = ()
+    departure_weight: float | None = None
+    source: str = ""  #: the file's path, or ``<flight>`` for text
+
+    def plan(self) -> Plan:
+        """Plan the flight with the file's updates and departure weight."""
+        return plan(self.flight, updates=self.updates, departure_weight=self.departure_weight)
+
+
+def parse_flight_file(text: str, source: str = "<flight>", base: Path | None = None) -> FlightFile:
+    """A :class:`FlightFile` from the text of a flight file; ``base`` is the directory an
+    aircraft file named in it is looked up in."""
     lines = _Lines(text, source)
     try:
         doc = tomllib.loads(text)
@@ -138,22 +159,26 @@ def parse_flight(text: str, source: str = "<flight>", base: Path | None = None) 
         altitude_nodes=_nodes(doc["nodes"]["altitude"], "altitude", lines),
         velocity_nodes=_nodes(doc["nodes"]["velocity"], "velocity", lines),
         distance_nodes=doc["nodes"]["distance"], waypoints=tuple(waypoints), **extra)
-    object.__setattr__(flight, "_updates", tuple(updates))
-    object.__setattr__(flight, "_departure_weight", doc.get("departure_weight"))
-    return flight
+    dep = doc.get("departure_weight")
+    return FlightFile(flight, tuple(updates), None if dep is None else float(dep), source)
 
 
-def load_flight(path: str | Path) -> Flight:
-    """A :class:`Flight` from a flight file. Its ``[[updates]]`` (Section 5) and
-    ``departure_weight`` are kept on the flight as ``flight_updates(flight)`` returns them."""
+def parse_flight(text: str, source: str = "<flight>", base: Path | None = None) -> Flight:
+    """The :class:`Flight` of a flight file's text (its updates: :func:`parse_flight_file`)."""
+    return parse_flight_file(text, source, base).flight
+
+
+def load_flight_file(path: str | Path) -> FlightFile:
+    """A flight file: its flight, ``[[updates]]`` and ``departure_weight``."""
     path = Path(path)
     try:
         text = path.read_text()
     except FileNotFoundError:
         raise FlightInputError(f"flight: no file {path}") from None
-    return parse_flight(text, str(path), base=path.parent)
+    return parse_flight_file(text, str(path), base=path.parent)
 
 
-def flight_updates(flight: Flight):
-    """The ``[[updates]]`` and ``departure_weight`` a flight file gave, or ``((), None)``."""
-    return getattr(flight, "_updates", ()), getattr(flight, "_departure_weight", None)
+def load_flight(path: str | Path) -> Flight:
+    """The :class:`Flight` of a flight file. The file's ``[[updates]]`` and
+    ``departure_weight`` are not part of a flight: :func:`load_flight_file` returns them."""
+    return load_flight_file(path).flight

@@ -1,4 +1,5 @@
-"""Pictures of a plan (matplotlib, the optional extra ``fuelplan[plot]``).
+"""Pictures (matplotlib, the optional extra ``fuelplan[plot]``): a Section 4 plan, and the
+profiles of a comparison of the planners (Section 7).
 
 Three panels: the vertical profile (pressure altitude against distance over the node grid,
 waypoints marked), true airspeed against distance, and the fuel to destination from every
@@ -12,10 +13,24 @@ from pathlib import Path
 
 import numpy as np
 
+from ._extras import require
 from .errors import FlightInputError
 from .flight import Plan
+from .section7 import MethodComparison, read_handbook
 
-__all__ = ["plot_plan", "fuel_map"]
+__all__ = ["plot_plan", "fuel_map", "plot_profiles"]
+
+
+def _pyplot():
+    """matplotlib.pyplot on the file backend; MissingExtraError naming fuelplan[plot] without it."""
+    matplotlib = require("matplotlib", "plot", "--plot")
+    matplotlib.use("Agg")
+    return require("matplotlib.pyplot", "plot", "--plot")
+
+
+def _check_suffix(path: Path) -> None:
+    if path.suffix.lower() not in (".png", ".svg"):
+        raise FlightInputError(f"plot: {path.name}: the file must end in .png or .svg")
 
 
 def fuel_map(plan: Plan) -> np.ndarray:
@@ -33,15 +48,8 @@ def fuel_map(plan: Plan) -> np.ndarray:
 def plot_plan(plan: Plan, path: str | Path) -> Path:
     """Draw the three panels to ``path`` (.png or .svg); returns the path."""
     path = Path(path)
-    if path.suffix.lower() not in (".png", ".svg"):
-        raise FlightInputError(f"plot: {path.name}: the file must end in .png or .svg")
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:  # pragma: no cover
-        raise FlightInputError("plot: matplotlib is not installed (pip install fuelplan[plot])") from None
+    _check_suffix(path)
+    plt = _pyplot()
 
     d = plan.distance_nodes
     waypoints = [w.distance for w in plan.flight.waypoints]
@@ -88,3 +96,30 @@ def plot_plan(plan: Plan, path: str | Path) -> Path:
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def plot_profiles(cmp: MethodComparison, path: str | Path, profile: str | Path | None = None) -> None:
+    """Altitude and speed against distance for every planner of a comparison, one picture
+    (.png or .svg)."""
+    path = Path(path)
+    _check_suffix(path)
+    plt = _pyplot()
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 7.5), sharex=True)
+    styles = ["-o", "--s", "-.^", ":v", "-x", "--+"]
+    for r, style in zip((r for r in cmp.rows if r.distance is not None), styles):
+        ax1.plot(r.distance, r.altitude, style, ms=4, label=r.name)
+        ax2.plot(r.distance, r.tas, style, ms=4, label=r.name)
+    if profile is not None:
+        cols = read_handbook(profile)
+        ax1.plot(cols["distance_nmi"], cols["altitude_ft"], "k*", ms=9, label="handbook table (E.3.1)")
+        ax2.plot(cols["distance_nmi"], cols["velocity_kt"], "k*", ms=9, label="handbook table (E.3.1)")
+    ax1.set_ylabel("density altitude, ft")
+    ax2.set_ylabel("true airspeed, kt")
+    ax2.set_xlabel("distance from departure, nmi")
+    ax1.set_title(f"{cmp.flight.title}: Section 4 and Section 7 (restricted move) profiles")
+    for ax in (ax1, ax2):
+        ax.grid(True, alpha=0.3)
+    ax1.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

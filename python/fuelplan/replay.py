@@ -15,9 +15,9 @@ from pathlib import Path
 
 from ._data import data_path
 from .apple2 import run_session
-from .flight import Plan
+from .export import plan_json  # noqa: F401  (the JSON of replay --json, kept importable here)
 
-__all__ = ["ANSWERS", "TABLE_D1", "replay", "compare", "Comparison", "LineDiff", "plan_json"]
+__all__ = ["ANSWERS", "TABLE_D1", "replay", "compare", "Comparison", "LineDiff"]
 
 #: The two answer files: as Table D-1 echoes them, and with the two temperatures the run used.
 ANSWERS = {"as-run": "answers_as_run.txt", "as-printed": "answers_as_printed.txt"}
@@ -106,43 +106,3 @@ def replay(answers: str = "as-run", mode: str = "1982", answers_path: str | Path
     printout = printer.getvalue()
     printed = data_path("appendix_d", TABLE_D1).read_text()
     return result, printout, compare(printout, printed)
-
-
-def plan_json(plan: Plan) -> dict:
-    """The JSON of ``fuelplan replay --json`` and ``fuelplan plan --json``."""
-    p = len(plan.distance_nodes)
-    out = {
-        "title": plan.flight.title,
-        "mode": plan.flight.mode,
-        "path": [{"distance": float(plan.distance_nodes[k]),
-                  "altitude_node": int(plan.altitude_index[k]),
-                  "velocity_node": int(plan.velocity_index[k]),
-                  "density_altitude": float(plan.density_altitude[k]),
-                  "pressure_altitude": float(plan.pressure_altitude[k]),
-                  "tas": float(plan.tas[k])} for k in range(p)],
-        "segments": [{"d1": float(plan.distance_nodes[k]), "d2": float(plan.distance_nodes[k + 1]),
-                      "v1": float(plan.tas[k]), "v2": float(plan.tas[k + 1]),
-                      "h1": float(plan.pressure_altitude[k]), "h2": float(plan.pressure_altitude[k + 1]),
-                      "burn": float(plan.segment_burn[k]), "time": float(plan.segment_time[k])}
-                     for k in range(p - 1)],
-        "arrival_weight": plan.arrival_weight,
-        "departure_weight": plan.departure_weight,
-        "mtow_exceeded": plan.mtow_exceeded,
-        "burn_evaluations": plan.burn_evaluations,
-        "iop": [int(x) for x in plan.iop_path],
-        "iflag": [int(x) for x in plan.iflag_path],
-    }
-    if plan.updated is not None:
-        u = plan.updated
-        out["updated"] = {
-            "departure_weight": u.departure_weight,
-            "arrival_weight": u.arrival_weight,
-            "updates": [{"node": x.node, "weight": x.weight, "altitude": x.altitude,
-                         "velocity": x.velocity} for x in u.updates],
-            "segments": [{"d1": float(plan.distance_nodes[k]), "d2": float(plan.distance_nodes[k + 1]),
-                          "v1": float(u.tas[k]), "v2": float(u.tas[k + 1]),
-                          "h1": float(u.pressure_altitude[k]), "h2": float(u.pressure_altitude[k + 1]),
-                          "burn": float(u.segment_burn[k]), "weight_end": float(u.weight[k + 1])}
-                         for k in range(p - 1)],
-        }
-    return out

@@ -1,4 +1,6 @@
-"""The printer output of the Apple II program (E.1.3), in the layout of Table D-1.
+"""Text reports: the printer output of the Apple II program (E.1.3) in the layout of
+Table D-1, and the Section 7 reports (restricted-move plan, comparison of the planners,
+ridge fit) in the same manner.
 
 Numbers are written with the printed field widths of Table D-1 (the Apple II's FORTRAN
 formats as the sample shows them), so a replay can be compared with the printed table
@@ -7,9 +9,13 @@ token by token.
 
 from __future__ import annotations
 
-from .flight import Flight, Plan, UpdatedPath
+import numpy as np
 
-__all__ = ["waypoint_echo", "node_lists", "results", "path_fuel_burn", "updated_path", "full_report"]
+from .flight import Flight, Plan, UpdatedPath
+from .section7 import MethodComparison, RestrictedPlan, RidgeFit
+
+__all__ = ["waypoint_echo", "node_lists", "results", "path_fuel_burn", "updated_path", "full_report",
+           "restricted_report", "method_comparison_report", "ridge_fit_report"]
 
 
 def waypoint_echo(flight: Flight) -> list[str]:
@@ -87,4 +93,88 @@ def full_report(plan: Plan) -> str:
     if plan.updated is not None:
         lines += updated_path(plan, plan.updated)
     lines += ["", f"FUEL-BURN EVALUATIONS {plan.burn_evaluations}"]
+    return "\n".join(lines) + "\n"
+
+
+# ----------------------------------------------------------------------------- Section 7
+
+def restricted_report(result: RestrictedPlan) -> str:
+    """The restricted-move plan in the manner of E.1.3 items 8 to 11."""
+    f = result.flight
+    nk, np_ = result.W.shape
+    lines = [f"FLIGHT TITLE {f.title}",
+             f"RESTRICTED-MOVE PLAN (NASA CR-3533 SECTION 7), PLANE {nk} X {np_}, "
+             + ("WITH" if result.constrained else "WITHOUT") + " THE CONSTRAINTS OF SECTION 4.3",
+             f"MODE {f.mode}  AIRCRAFT {f.aircraft.name}",
+             "", f"ARRIVAL WEIGHT={result.arrival_weight:12.4f}",
+             f"DEPARTURE WEIGHT={result.departure_weight:12.4f}"]
+    if result.mtow_exceeded:
+        lines.append(f"WARNING: DEPARTURE WEIGHT EXCEEDS MAXIMUM TAKEOFF WEIGHT ({f.aircraft['MTOW']:.0f})")
+    lines += ["", "OPTIMUM PATH PROFILE", "", " I_D  I_K  I_P     DIS.       ALT.  V(KTAS)"]
+    for k in range(len(result.distance_nodes)):
+        lines.append(f"{k + 1:4d} {result.k_index[k]:4d} {result.p_index[k]:4d} {result.distance_nodes[k]:8.2f} "
+                     f"{result.pressure_altitude[k]:10.2f} {result.tas[k]:8.2f}")
+    lines += ["", "OPTIMUM PATH FUEL BURN", "", "    D1      D2      V1      V2        H1        H2        B"]
+    d, v, hp, b = result.distance_nodes, result.tas, result.pressure_altitude, result.segment_burn
+    for k in range(len(b)):
+        lines.append(f"{d[k]:7.2f} {d[k + 1]:7.2f} {v[k]:7.2f} {v[k + 1]:7.2f} {hp[k]:9.2f} {hp[k + 1]:9.2f} {b[k]:8.2f}")
+    lines += ["", f"FUEL {result.fuel:.2f} LB  TIME {result.time / 60.0:.1f} MIN",
+              f"MOVES IN THE PLANE {result.moves}  FUEL-BURN EVALUATIONS {result.burn_evaluations}"]
+    return "\n".join(lines) + "\n"
+
+
+def method_comparison_report(cmp: MethodComparison) -> str:
+    """Both planners side by side: fuel, forward burns, time, fuel-burn calculations, paths."""
+    f = cmp.flight
+    base = next((r for r in cmp.rows if r.fuel is not None), None)
+    lines = [f"COMPARISON OF THE PLANNERS: {f.title} ({f.waypoints[-1].distance:g} nmi, "
+             f"{f.aircraft.name}, landing weight {f.landing_weight:g} lb, mode {f.mode})", "",
+             f"{'planner':<44} {'fuel lb':>9} {'fwd lb':>9} {'vs S4':>7} {'time min':>9} {'burns':>8}  plane/matrix"]
+    for r in cmp.rows:
+        if r.fuel is None and r.forward is None:
+            lines.append(f"{r.name:<44} {'-':>9} {'-':>9} {'-':>7} {'-':>9} "
+                         f"{(r.evaluations if r.evaluations is not None else '-'):>8}  {r.structure}")
+            continue
+        # like with like: the DP's fuel against the first row's, a flown profile's forward
+        # burns against the first row's forward burns
+        ratio = r.fuel / base.fuel if r.fuel is not None else r.forward / base.forward
+        rel = f"{100.0 * (ratio - 1.0):+6.1f}%" if base is not None else ""
+        fuel = f"{r.fuel:9.2f}" if r.fuel is not None else f"{'-':>9}"
+        lines.append(f"{r.name:<44} {fuel} {r.forward:9.2f} {rel:>7} {r.time / 60.0:9.1f} "
+                     f"{(r.evaluations if r.evaluations is not None else '-'):>8}  {r.structure}")
+    notes = [f"  {r.name}: {r.note}" for r in cmp.rows if r.note]
+    lines += ["", "fuel: the dynamic program's, departure weight less landing weight; fwd: the sum of the",
+              "path's burns flown forward from that departure weight (E.1.3 item 11); vs S4: against",
+              "the first row (fuel against fuel, or fwd against fwd); burns: fuel-burn calculations made."]
+    if notes:
+        lines += [""] + notes
+    for r in cmp.rows:
+        if r.distance is None:
+            continue
+        lines += ["", f"{r.name}: distance nmi / density altitude ft / TAS kt"]
+        lines.append("  " + " ".join(f"{x:7.1f}" for x in r.distance))
+        lines.append("  " + " ".join(f"{x:7.0f}" for x in r.altitude))
+        lines.append("  " + " ".join(f"{x:7.1f}" for x in r.tas))
+    return "\n".join(lines) + "\n"
+
+
+def ridge_fit_report(fit: RidgeFit) -> str:
+    """The fitted ridge constants of E.3.2 and their residuals against the table."""
+    c = fit.constants
+    lines = ["Ridge constants (NASA CR-3533 Section 7.2, Appendix E.3.2), fitted by least squares",
+             f"  h = {c['C1']:.6g} exp(-{c['C2']:.6g} (I_p - {c['C3']:.6g})^2) "
+             f"[1 - exp(-{c['C5']:.6g} I_d) - exp(-{c['C6']:.6g} |I_d - {c['C4']:.6g}|^{c['C7']:.6g})]",
+             f"  V = {c['VB']:.6g} + ({c['C10']:.6g} - {c['VB']:.6g}) exp(-{c['C11']:.6g} (I_k - {c['C12']:.6g})^2) "
+             f"[1 - exp(-{c['C14']:.6g} I_d) - exp(-{c['C15']:.6g} |I_d - {c['C13']:.6g}|^{c['C16']:.6g})]",
+             f"  I_d = K_t d_g, K_t = {c['C4'] / c['TRIP_DISTANCE']:.6g} /nmi (trip {c['TRIP_DISTANCE']:g} nmi, "
+             f"{c['C4']:g} points, plane {c['PLANE']:g} x {c['PLANE']:g})",
+             "",
+             "   d(nmi)     I_d   h table     h fit   resid.   V table   V fit  resid."]
+    for k in range(len(fit.distance)):
+        lines.append(f"  {fit.distance[k]:7.2f} {fit.i_d[k]:7.3f} {fit.altitude[k]:9.0f} "
+                     f"{fit.altitude_fit[k]:9.0f} {fit.altitude_residual[k]:8.0f} "
+                     f"{fit.velocity[k]:9.1f} {fit.velocity_fit[k]:7.1f} {fit.velocity_residual[k]:7.1f}")
+    lines += ["", f"  rms residual: altitude {fit.altitude_rms:.1f} ft, velocity {fit.velocity_rms:.2f} kt; "
+              f"largest: {np.max(np.abs(fit.altitude_residual)):.1f} ft, "
+              f"{np.max(np.abs(fit.velocity_residual)):.2f} kt"]
     return "\n".join(lines) + "\n"

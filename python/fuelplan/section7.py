@@ -9,15 +9,14 @@ by one of two moves only: 180 fuel-burn calculations instead of Section 4's 160,
 Everything is computed in the Fortran core (fortran/ridge.f90, route_weather.f90,
 restricted_move.f90): the constant fit of E.3.2 (:func:`fit_ridge`), the nodes, the dynamic
 program and the path's burns (:func:`plan_restricted_move`). This module prepares the inputs,
-checks their shape and presents the results; :func:`compare_methods` sets the two planners
-side by side. The readings of the report it rests on are in docs/section7.md (S7-nn).
+checks their shape and packs the results; :func:`compare_methods` sets the two planners
+side by side. Their text is in report.py, JSON/CSV/TOML in export.py, pictures in plots.py,
+the commands in cli.py. The readings of the report it rests on are in docs/section7.md (S7-nn).
 """
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -28,12 +27,11 @@ from . import _wrapped
 from ._data import data_path
 from .aircraft import Aircraft
 from .errors import AircraftError, FlightInputError, InfeasibleFlightError, check_status
-from .flight import MODES, Flight, Plan, Update, plan
+from .flight import MODES, Flight, Plan, Update, freeze_arrays, plan, unreachable_as_nan
 
-__all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "RidgeFit", "RestrictedPlan", "Comparison",
-           "read_handbook", "fit_ridge", "ridge_array", "plan_restricted_move", "fly_profile",
-           "compare_methods", "format_restricted", "format_comparison", "plot_profiles",
-           "ridge_toml", "move_count"]
+__all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "RidgeFit", "RestrictedPlan", "MethodComparison",
+           "ComparisonRow", "read_handbook", "fit_ridge", "ridge_array", "plan_restricted_move",
+           "fly_profile", "compare_methods", "move_count"]
 
 _api = _wrapped.Fuelplan_Api
 
@@ -89,6 +87,9 @@ class RidgeFit:
     altitude_rms: float
     velocity_rms: float
 
+    def __post_init__(self):
+        freeze_arrays(self)
+
     @property
     def altitude_residual(self) -> np.ndarray:
         """fit - table, ft."""
@@ -99,25 +100,6 @@ class RidgeFit:
         """fit - table, kt."""
         return self.velocity_fit - self.velocity
 
-    def format(self) -> str:
-        c = self.constants
-        lines = ["Ridge constants (NASA CR-3533 Section 7.2, Appendix E.3.2), fitted by least squares",
-                 f"  h = {c['C1']:.6g} exp(-{c['C2']:.6g} (I_p - {c['C3']:.6g})^2) "
-                 f"[1 - exp(-{c['C5']:.6g} I_d) - exp(-{c['C6']:.6g} |I_d - {c['C4']:.6g}|^{c['C7']:.6g})]",
-                 f"  V = {c['VB']:.6g} + ({c['C10']:.6g} - {c['VB']:.6g}) exp(-{c['C11']:.6g} (I_k - {c['C12']:.6g})^2) "
-                 f"[1 - exp(-{c['C14']:.6g} I_d) - exp(-{c['C15']:.6g} |I_d - {c['C13']:.6g}|^{c['C16']:.6g})]",
-                 f"  I_d = K_t d_g, K_t = {c['C4'] / c['TRIP_DISTANCE']:.6g} /nmi (trip {c['TRIP_DISTANCE']:g} nmi, "
-                 f"{c['C4']:g} points, plane {c['PLANE']:g} x {c['PLANE']:g})",
-                 "",
-                 "   d(nmi)     I_d   h table     h fit   resid.   V table   V fit  resid."]
-        for k in range(len(self.distance)):
-            lines.append(f"  {self.distance[k]:7.2f} {self.i_d[k]:7.3f} {self.altitude[k]:9.0f} "
-                         f"{self.altitude_fit[k]:9.0f} {self.altitude_residual[k]:8.0f} "
-                         f"{self.velocity[k]:9.1f} {self.velocity_fit[k]:7.1f} {self.velocity_residual[k]:7.1f}")
-        lines += ["", f"  rms residual: altitude {self.altitude_rms:.1f} ft, velocity {self.velocity_rms:.2f} kt; "
-                  f"largest: {np.max(np.abs(self.altitude_residual)):.1f} ft, "
-                  f"{np.max(np.abs(self.velocity_residual)):.2f} kt"]
-        return "\n".join(lines) + "\n"
 
 
 def fit_ridge(table: str | Path = HANDBOOK_TABLE, trip_distance: float | None = None,
@@ -135,17 +117,9 @@ def fit_ridge(table: str | Path = HANDBOOK_TABLE, trip_distance: float | None = 
                                                             rc, i_d, h_fit, v_fit)
     check_status(status, message)
     constants = {name: float(x) for name, x in zip(RIDGE_NAMES, rc) if name not in _UNUSED}
-    return RidgeFit(constants, dist, i_d, alt, vel, h_fit, v_fit, float(h_rms), float(v_rms))
-
-
-def ridge_toml(fit: RidgeFit, source: str = "") -> str:
-    """The ``[ridge]`` table of an aircraft file for a fit."""
-    lines = ["[ridge]"]
-    if source:
-        lines.append(f'source = "{source}"')
-    for name, value in fit.constants.items():
-        lines.append(f"{name} = {value:.8g}")
-    return "\n".join(lines) + "\n"
+    return RidgeFit(constants=constants, distance=dist, i_d=i_d, altitude=alt, velocity=vel,
+                    altitude_fit=h_fit, velocity_fit=v_fit, altitude_rms=float(h_rms),
+                    velocity_rms=float(v_rms))
 
 
 def ridge_array(aircraft: Aircraft) -> np.ndarray:
@@ -198,6 +172,14 @@ class RestrictedPlan:
     mtow_exceeded: bool
 
     method = "restricted-move"
+
+    def __post_init__(self):
+        freeze_arrays(self)
+
+    @property
+    def node_weight(self) -> np.ndarray:
+        """W(I_k, I_p) (lb), NaN where the node cannot be reached (the core's sentinel)."""
+        return unreachable_as_nan(self.W)
 
     @property
     def departure_weight(self) -> float:
@@ -262,9 +244,12 @@ def plan_restricted_move(flight: Flight, plane: tuple[int, int] = (10, 10), cons
         seg[0], seg[1], path[3], rt)
     check_status(status, message)
     used = {name: float(x) for name, x in zip(RIDGE_NAMES, rt) if name not in _UNUSED}
-    return RestrictedPlan(flight, bool(constrained), node_h, node_v, dist, W, MOVE, kpath, ppath,
-                          path[0], path[2], path[1], seg[0], seg[1], path[3], used, int(moves),
-                          int(evals), bool(mtow))
+    return RestrictedPlan(
+        flight=flight, constrained=bool(constrained), node_altitude=node_h, node_velocity=node_v,
+        distance_nodes=dist, W=W, MOVE=MOVE, k_index=kpath, p_index=ppath,
+        density_altitude=path[0], pressure_altitude=path[2], tas=path[1],
+        segment_burn=seg[0], segment_time=seg[1], weight=path[3], ridge=used, moves=int(moves),
+        burn_evaluations=int(evals), mtow_exceeded=bool(mtow))
 
 
 def fly_profile(flight: Flight, distance: Sequence[float], altitude: Sequence[float],
@@ -282,60 +267,10 @@ def fly_profile(flight: Flight, distance: Sequence[float], altitude: Sequence[fl
     return plan(flight, updates=updates)
 
 
-# ----------------------------------------------------------------------------- presentation
+@dataclass(frozen=True)
+class ComparisonRow:
+    """One planner's line of a :class:`MethodComparison`."""
 
-def format_restricted(result: RestrictedPlan) -> str:
-    """The restricted-move plan in the manner of E.1.3 items 8 to 11."""
-    f = result.flight
-    nk, np_ = result.W.shape
-    lines = [f"FLIGHT TITLE {f.title}",
-             f"RESTRICTED-MOVE PLAN (NASA CR-3533 SECTION 7), PLANE {nk} X {np_}, "
-             + ("WITH" if result.constrained else "WITHOUT") + " THE CONSTRAINTS OF SECTION 4.3",
-             f"MODE {f.mode}  AIRCRAFT {f.aircraft.name}",
-             "", f"ARRIVAL WEIGHT={result.arrival_weight:12.4f}",
-             f"DEPARTURE WEIGHT={result.departure_weight:12.4f}"]
-    if result.mtow_exceeded:
-        lines.append(f"WARNING: DEPARTURE WEIGHT EXCEEDS MAXIMUM TAKEOFF WEIGHT ({f.aircraft['MTOW']:.0f})")
-    lines += ["", "OPTIMUM PATH PROFILE", "", " I_D  I_K  I_P     DIS.       ALT.  V(KTAS)"]
-    for k in range(len(result.distance_nodes)):
-        lines.append(f"{k + 1:4d} {result.k_index[k]:4d} {result.p_index[k]:4d} {result.distance_nodes[k]:8.2f} "
-                     f"{result.pressure_altitude[k]:10.2f} {result.tas[k]:8.2f}")
-    lines += ["", "OPTIMUM PATH FUEL BURN", "", "    D1      D2      V1      V2        H1        H2        B"]
-    d, v, hp, b = result.distance_nodes, result.tas, result.pressure_altitude, result.segment_burn
-    for k in range(len(b)):
-        lines.append(f"{d[k]:7.2f} {d[k + 1]:7.2f} {v[k]:7.2f} {v[k + 1]:7.2f} {hp[k]:9.2f} {hp[k + 1]:9.2f} {b[k]:8.2f}")
-    lines += ["", f"FUEL {result.fuel:.2f} LB  TIME {result.time / 60.0:.1f} MIN",
-              f"MOVES IN THE PLANE {result.moves}  FUEL-BURN EVALUATIONS {result.burn_evaluations}"]
-    return "\n".join(lines) + "\n"
-
-
-def restricted_json(result: RestrictedPlan) -> dict:
-    return {"method": "restricted-move", "constrained": result.constrained,
-            "plane": list(result.W.shape), "departure_weight": result.departure_weight,
-            "arrival_weight": result.arrival_weight, "fuel": result.fuel, "time": result.time,
-            "moves": result.moves, "burn_evaluations": result.burn_evaluations,
-            "mtow_exceeded": result.mtow_exceeded, "ridge": result.ridge,
-            "path": [{"i_d": k + 1, "i_k": int(result.k_index[k]), "i_p": int(result.p_index[k]),
-                      "distance": float(result.distance_nodes[k]),
-                      "density_altitude": float(result.density_altitude[k]),
-                      "pressure_altitude": float(result.pressure_altitude[k]),
-                      "tas": float(result.tas[k]), "weight": float(result.weight[k])}
-                     for k in range(len(result.distance_nodes))],
-            "segment_burn": result.segment_burn.tolist(), "segment_time": result.segment_time.tolist()}
-
-
-def restricted_csv(result: RestrictedPlan) -> str:
-    rows = ["i_d,i_k,i_p,distance_nmi,density_altitude_ft,pressure_altitude_ft,tas_kt,weight_lb,burn_to_next_lb"]
-    for k in range(len(result.distance_nodes)):
-        burn = f"{result.segment_burn[k]:.6f}" if k < len(result.segment_burn) else ""
-        rows.append(f"{k + 1},{result.k_index[k]},{result.p_index[k]},{result.distance_nodes[k]:.6f},"
-                    f"{result.density_altitude[k]:.4f},{result.pressure_altitude[k]:.4f},{result.tas[k]:.4f},"
-                    f"{result.weight[k]:.6f},{burn}")
-    return "\n".join(rows) + "\n"
-
-
-@dataclass
-class _Row:
     name: str
     fuel: float | None = None           #: the DP's fuel, departure weight - landing weight
     forward: float | None = None        #: sum of the forward burns (E.1.3 item 11)
@@ -349,72 +284,31 @@ class _Row:
 
 
 @dataclass
-class Comparison:
-    """Both planners (and, optionally, a given profile) on one flight."""
+class MethodComparison:
+    """Both planners (and, optionally, a given profile) on one flight (the text:
+    report.method_comparison_report; the JSON: export.method_comparison_json)."""
 
     flight: Flight
     rows: list = dataclasses.field(default_factory=list)
 
-    def row(self, name: str) -> _Row:
+    def row(self, name: str) -> ComparisonRow:
         return next(r for r in self.rows if r.name == name)
 
-    def format(self) -> str:
-        f = self.flight
-        base = next((r for r in self.rows if r.fuel is not None), None)
-        lines = [f"COMPARISON OF THE PLANNERS: {f.title} ({f.waypoints[-1].distance:g} nmi, "
-                 f"{f.aircraft.name}, landing weight {f.landing_weight:g} lb, mode {f.mode})", "",
-                 f"{'planner':<44} {'fuel lb':>9} {'fwd lb':>9} {'vs S4':>7} {'time min':>9} {'burns':>8}  plane/matrix"]
-        for r in self.rows:
-            if r.fuel is None and r.forward is None:
-                lines.append(f"{r.name:<44} {'-':>9} {'-':>9} {'-':>7} {'-':>9} "
-                             f"{(r.evaluations if r.evaluations is not None else '-'):>8}  {r.structure}")
-                continue
-            # like with like: the DP's fuel against the first row's, a flown profile's forward
-            # burns against the first row's forward burns
-            ratio = r.fuel / base.fuel if r.fuel is not None else r.forward / base.forward
-            rel = f"{100.0 * (ratio - 1.0):+6.1f}%" if base is not None else ""
-            fuel = f"{r.fuel:9.2f}" if r.fuel is not None else f"{'-':>9}"
-            lines.append(f"{r.name:<44} {fuel} {r.forward:9.2f} {rel:>7} {r.time / 60.0:9.1f} "
-                         f"{(r.evaluations if r.evaluations is not None else '-'):>8}  {r.structure}")
-        notes = [f"  {r.name}: {r.note}" for r in self.rows if r.note]
-        lines += ["", "fuel: the dynamic program's, departure weight less landing weight; fwd: the sum of the",
-                  "path's burns flown forward from that departure weight (E.1.3 item 11); vs S4: against",
-                  "the first row (fuel against fuel, or fwd against fwd); burns: fuel-burn calculations made."]
-        if notes:
-            lines += [""] + notes
-        for r in self.rows:
-            if r.distance is None:
-                continue
-            lines += ["", f"{r.name}: distance nmi / density altitude ft / TAS kt"]
-            lines.append("  " + " ".join(f"{x:7.1f}" for x in r.distance))
-            lines.append("  " + " ".join(f"{x:7.0f}" for x in r.altitude))
-            lines.append("  " + " ".join(f"{x:7.1f}" for x in r.tas))
-        return "\n".join(lines) + "\n"
 
-    def to_json(self) -> dict:
-        def arr(x):
-            return None if x is None else [float(v) for v in x]
-        return {"flight": self.flight.title,
-                "rows": [{"name": r.name, "fuel": r.fuel, "forward_fuel": r.forward, "time": r.time,
-                          "burn_evaluations": r.evaluations, "structure": r.structure, "note": r.note,
-                          "distance": arr(r.distance), "density_altitude": arr(r.altitude), "tas": arr(r.tas)}
-                         for r in self.rows]}
-
-
-def _section4_row(name: str, p: Plan) -> _Row:
+def _section4_row(name: str, p: Plan) -> ComparisonRow:
     m, n, k = p.W.shape
-    return _Row(name, p.departure_weight - p.arrival_weight, float(np.sum(p.segment_burn)),
+    return ComparisonRow(name, p.departure_weight - p.arrival_weight, float(np.sum(p.segment_burn)),
                 float(np.sum(p.segment_time)), p.burn_evaluations, f"{m} x {n} x {k}",
                 p.distance_nodes, p.density_altitude, p.tas)
 
 
 def compare_methods(flight: Flight, plane: tuple[int, int] = (10, 10),
-                    profile: str | Path | None = None) -> Comparison:
+                    profile: str | Path | None = None) -> MethodComparison:
     """Section 4 (as the flight gives it, and with as many distance nodes as the plane has
     diagonals when that differs) against the restricted-move planner without and with
     Section 4.3's constraints; with ``profile`` (a handbook table CSV) that profile flown
     through the same fuel model from the Section 4 departure weight (:func:`fly_profile`)."""
-    cmp = Comparison(flight)
+    cmp = MethodComparison(flight)
     s4 = plan(flight)
     cmp.rows.append(_section4_row("Section 4", s4))
     q = plane[0] + plane[1] - 1
@@ -427,9 +321,9 @@ def compare_methods(flight: Flight, plane: tuple[int, int] = (10, 10),
         try:
             rm = plan_restricted_move(flight, plane, constrained=constrained)
         except InfeasibleFlightError as exc:
-            cmp.rows.append(_Row(name, structure=f"{plane[0]} x {plane[1]}", note=f"infeasible: {exc}"))
+            cmp.rows.append(ComparisonRow(name, structure=f"{plane[0]} x {plane[1]}", note=f"infeasible: {exc}"))
             continue
-        cmp.rows.append(_Row(name, rm.fuel, float(np.sum(rm.segment_burn)), rm.time, rm.burn_evaluations,
+        cmp.rows.append(ComparisonRow(name, rm.fuel, float(np.sum(rm.segment_burn)), rm.time, rm.burn_evaluations,
                              f"{plane[0]} x {plane[1]} ({rm.moves} moves)", rm.distance_nodes,
                              rm.density_altitude, rm.tas))
     if profile is not None:
@@ -442,7 +336,7 @@ def compare_methods(flight: Flight, plane: tuple[int, int] = (10, 10),
                 continue
             flown = fly_profile(flight, d, h, v, section4=base)
             up = flown.updated
-            cmp.rows.append(_Row(f"handbook profile{label}", None, float(np.sum(up.segment_burn)),
+            cmp.rows.append(ComparisonRow(f"handbook profile{label}", None, float(np.sum(up.segment_burn)),
                                  float(np.sum(up.segment_time)), None, "given",
                                  flown.distance_nodes, up.density_altitude, up.tas,
                                  note=f"{Path(profile).name} at the Section 4{label} distance nodes, "
@@ -450,116 +344,3 @@ def compare_methods(flight: Flight, plane: tuple[int, int] = (10, 10),
     return cmp
 
 
-def format_comparison(cmp: Comparison) -> str:
-    return cmp.format()
-
-
-def plot_profiles(cmp: Comparison, path: str | Path, profile: str | Path | None = None) -> None:
-    """Altitude and speed against distance for every planner of a comparison, one picture
-    (matplotlib, the optional ``plot`` dependency)."""
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:  # pragma: no cover
-        raise FlightInputError("plot: matplotlib is not installed (pip install fuelplan[plot])") from None
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 7.5), sharex=True)
-    styles = ["-o", "--s", "-.^", ":v", "-x", "--+"]
-    for r, style in zip((r for r in cmp.rows if r.distance is not None), styles):
-        ax1.plot(r.distance, r.altitude, style, ms=4, label=r.name)
-        ax2.plot(r.distance, r.tas, style, ms=4, label=r.name)
-    if profile is not None:
-        cols = read_handbook(profile)
-        ax1.plot(cols["distance_nmi"], cols["altitude_ft"], "k*", ms=9, label="handbook table (E.3.1)")
-        ax2.plot(cols["distance_nmi"], cols["velocity_kt"], "k*", ms=9, label="handbook table (E.3.1)")
-    ax1.set_ylabel("density altitude, ft")
-    ax2.set_ylabel("true airspeed, kt")
-    ax2.set_xlabel("distance from departure, nmi")
-    ax1.set_title(f"{cmp.flight.title}: Section 4 and Section 7 (restricted move) profiles")
-    for ax in (ax1, ax2):
-        ax.grid(True, alpha=0.3)
-    ax1.legend(fontsize=8, loc="best")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-# ----------------------------------------------------------------------------- command line
-
-def cli_plan(args, flight: Flight) -> int:
-    """`fuelplan plan FLIGHT --method restricted-move`."""
-    result = plan_restricted_move(flight)
-    if getattr(args, "plot", None):
-        cmp = Comparison(flight, [_Row("restricted move", result.fuel, float(np.sum(result.segment_burn)),
-                                       result.time, result.burn_evaluations, "", result.distance_nodes,
-                                       result.density_altitude, result.tas)])
-        plot_profiles(cmp, args.plot)
-    if getattr(args, "json", False):
-        print(json.dumps(restricted_json(result), indent=1))
-    elif getattr(args, "csv", False):
-        print(restricted_csv(result), end="")
-    else:
-        print(format_restricted(result), end="")
-    return 0
-
-
-def _plane(text: str) -> tuple[int, int]:
-    try:
-        parts = [int(x) for x in text.lower().split("x")]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not NKxNP, e.g. 10x10") from None
-    if len(parts) == 1:
-        parts *= 2
-    if len(parts) != 2 or min(parts) < 2:
-        raise argparse.ArgumentTypeError(f"{text!r}: a plane of NKxNP nodes, each 2 at least")
-    return parts[0], parts[1]
-
-
-def _cmd_compare(args) -> int:
-    from .flightfile import load_flight
-
-    flight = load_flight(args.flight)
-    cmp = compare_methods(flight, args.plane, profile=args.profile)
-    if args.plot:
-        plot_profiles(cmp, args.plot, profile=args.profile)
-    if args.json:
-        print(json.dumps(cmp.to_json(), indent=1))
-    else:
-        print(cmp.format(), end="")
-    return 0
-
-
-def _cmd_fit(args) -> int:
-    fit = fit_ridge(args.table, trip_distance=args.trip, points=args.points, plane=args.plane)
-    if args.toml:
-        print(ridge_toml(fit, source=f"fitted by `fuelplan fit-ridge` to {Path(args.table).name}"), end="")
-    else:
-        print(fit.format(), end="")
-    return 0
-
-
-def add_parsers(sub) -> None:
-    """Register `compare-methods` and `fit-ridge` on the command line's subparsers."""
-    p = sub.add_parser("compare-methods", help="Section 4 against Section 7's restricted-move planner",
-                       description="Plan a flight file with the Section 4 dynamic program and with the "
-                       "restricted-move technique of Section 7 (without and with Section 4.3's "
-                       "constraints) and compare fuel, time, path and fuel-burn calculations.")
-    p.add_argument("flight", help="the flight file, e.g. fixtures/flights/handbook_300nmi.toml")
-    p.add_argument("--plane", type=_plane, default=(10, 10), metavar="NKxNP",
-                   help="the restricted-move plane (default 10x10)")
-    p.add_argument("--profile", metavar="CSV",
-                   help="also fly this handbook table's profile through the fuel model")
-    p.add_argument("--plot", metavar="FILE", help="draw both profiles on one picture (.png or .svg)")
-    p.add_argument("--json", action="store_true", help="print the comparison as JSON")
-    p.set_defaults(func=_cmd_compare)
-
-    p = sub.add_parser("fit-ridge", help="fit the ridge constants of Appendix E.3.2 to a handbook table",
-                       description="Least-squares fit of the Section 7 altitude and velocity ridge "
-                       "constants to a pilot's handbook climb/cruise/descent table (E.3.1), with residuals.")
-    p.add_argument("table", nargs="?", default=str(HANDBOOK_TABLE),
-                   help="a CSV with distance_nmi, altitude_ft, velocity_kt (default: the E.3.1 table)")
-    p.add_argument("--trip", type=float, default=None, help="trip distance, nmi (default: the last row)")
-    p.add_argument("--points", type=int, default=19, help="number of I_d points (default 19)")
-    p.add_argument("--plane", type=int, default=10, help="plane size I_k, I_p = 1..N (default 10)")
-    p.add_argument("--toml", action="store_true", help="print the [ridge] table of an aircraft file")
-    p.set_defaults(func=_cmd_fit)
