@@ -109,7 +109,9 @@ def test_core_checks_array_sizes(king_air):
     one = np.ones(3)
     status, message = api.fuel_burn(2, king_air.ac, one, one, one * 200, one * 200, one * 60,
                                     one * 1e4, one * 2e-3, 0.0, 0, 1.7, 1.7, 32.174, burn)
-    assert status != 0 and b"sizes" in message if isinstance(message, bytes) else "sizes" in message
+    text = message.decode() if isinstance(message, bytes) else message
+    assert status != 0
+    assert "sizes" in text
     status, message = api.check_aircraft(2, king_air.ac[:-1])
     assert status != 0
     status, _ = api.density_isa(np.ones(4), 0.0023769, np.zeros(3))

@@ -66,8 +66,10 @@ def test_every_burn_within_0_05_lb(sample_plan):
     assert np.all(np.abs(sample_plan.segment_burn - PRINTED_BURNS) < 0.05)
 
 
-def test_at_least_6_of_9_burns_to_printed_digits(sample_plan):
-    assert (np.round(sample_plan.segment_burn, 2) == PRINTED_BURNS).sum() >= 8
+def test_8_of_9_burns_to_printed_digits(sample_plan):
+    # README and docs/fidelity.md: eight of nine to the printed 0.01 lb, segment 4 off (R-2).
+    equal = np.round(sample_plan.segment_burn, 2) == PRINTED_BURNS
+    assert equal.sum() == 8 and not equal[3]
 
 
 # The open residue, stated (core value - printed), docs/fidelity.md R-2.
@@ -82,10 +84,16 @@ def test_segment_burn_to_printed_digits(sample_plan, k, request):
 
 
 def test_forward_burns_sum_beyond_the_weight_difference(sample_plan, table_d1):
-    # The printed burns sum to 536.21 while W(1,1,1) - 11250 = 534.36 (F-18): the forward
-    # pass burns at the start weight, the backward pass at the end weight.
-    assert sum(PRINTED_BURNS) == pytest.approx(536.21)
-    assert sample_plan.segment_burn.sum() - (sample_plan.departure_weight - 11250) > 1.5
+    # Table D-1's burns sum to 536.21 lb while its W(1,1,1) - 11250 = 534.36 lb (F-18): the
+    # forward pass burns at the start weight, the backward pass at the end weight. The core's
+    # forward burns exceed its own weight difference by the printed excess, 1.85 lb, to the
+    # rounding of nine printed burns (9 x 0.005 lb) and of the printed weight.
+    printed = [seg["b"] for seg in table_d1["segments"]]
+    assert printed == PRINTED_BURNS
+    printed_excess = sum(printed) - (table_d1["departure_weight"] - table_d1["arrival_weight"])
+    core_excess = sample_plan.segment_burn.sum() - (sample_plan.departure_weight - sample_plan.arrival_weight)
+    assert core_excess == pytest.approx(printed_excess, abs=9 * 0.005 + 0.0001)
+    assert core_excess > 1.5
 
 
 def test_last_segment_is_idle_flow(sample_plan, king_air):
@@ -107,11 +115,13 @@ def test_counts_agree_with_the_independent_reconstruction(sample_plan):
 
 # ---- the printout, line by line ------------------------------------------------------------
 
+# Every line of Table D-1 the replay does not reproduce to the printed digits, exactly: its
+# number among the table's non-blank lines, the printed and the replayed token.
 KNOWN_LINE_DIFFS = {
-    "TEMP= -22.50": "as-run temperature -22.0 (F-20)",
-    "TEMP= -62.90": "as-run temperature -62.0 (F-20)",
-    "DEPARTURE WEIGHT=": "-0.0001 lb (R-3)",
-    "40.52": "segment 4 (R-2)",
+    27: ("-22.50", "-22.00"),          # waypoint 2, the as-run temperature (F-20)
+    42: ("-62.90", "-62.00"),          # waypoint 4, the as-run temperature (F-20)
+    81: ("11784.3645", "11784.3644"),  # DEPARTURE WEIGHT, -0.0001 lb (R-3)
+    99: ("40.52", "40.53"),            # segment 4's burn (R-2)
 }
 
 
@@ -129,12 +139,9 @@ def test_golden_printout_line_by_line():
     printed = (FIXTURES / "appendix_d" / "table_d1.txt").read_text()
     cmp = compare(printout, printed)
     assert cmp.lines == 104
-    differing = [d.printed for d in cmp.diffs]
-    assert not any(d.text_differs for d in cmp.diffs), differing
-    # Every differing line is one of the documented ones, and each of those differs once.
-    for line in differing:
-        assert any(key in line for key in KNOWN_LINE_DIFFS), line
-    assert len(differing) == len(KNOWN_LINE_DIFFS)
+    assert not any(d.text_differs for d in cmp.diffs), [d.printed for d in cmp.diffs]
+    found = {d.number: tuple((printed, replayed) for printed, replayed, _ in d.numbers) for d in cmp.diffs}
+    assert found == {number: (pair,) for number, pair in KNOWN_LINE_DIFFS.items()}
     assert cmp.numbers_matching == cmp.numbers - len(KNOWN_LINE_DIFFS)
 
 

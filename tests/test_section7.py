@@ -56,15 +56,21 @@ def test_the_10x10_plane_has_the_reports_180_moves(handbook_flight):
     assert result.W.shape == (10, 10) and len(result.distance_nodes) == 19
 
 
-def test_node_counts_on_the_diagonals_as_the_report_gives_them():
+def test_node_counts_on_the_diagonals_as_the_report_gives_them(handbook_flight):
     # Section 7.2: I_p runs from max(1, I_d - 9) to min(10, I_d); 6 nodes at I_d = 6; Section
-    # 7.3: three points at I_d = 17, two at I_d = 18, one arrival at I_d = 19.
-    def nodes(i_d):
-        return [(i_d + 1 - p, p) for p in range(max(1, i_d - 9), min(10, i_d) + 1)]
-    assert len(nodes(6)) == 6 and len(nodes(17)) == 3 and len(nodes(18)) == 2 and len(nodes(19)) == 1
-    for i_d in range(1, 20):
-        assert all(1 <= k <= 10 and k + p - 1 == i_d for k, p in nodes(i_d))
-    assert sum(len(nodes(i)) for i in range(1, 20)) == 100
+    # 7.3: three points at I_d = 17, two at I_d = 18, one arrival at I_d = 19. The core gives
+    # every node but the arrival one of the two moves towards the arrival (MOVE: 1 the I_k
+    # move, 2 the I_p move), and never a move out of the plane: no I_k move from I_k = 10, no
+    # I_p move from I_p = 10.
+    result = plan_restricted_move(handbook_flight)
+    k, p = np.meshgrid(np.arange(1, 11), np.arange(1, 11), indexing="ij")
+    planned = (result.MOVE > 0) | ((k == 10) & (p == 10))
+    assert result.MOVE[9, 9] == 0
+    counts = [int(np.sum(planned & (k + p - 1 == i_d))) for i_d in range(1, 20)]
+    assert counts[6 - 1] == 6 and counts[17 - 1] == 3 and counts[18 - 1] == 2 and counts[19 - 1] == 1
+    assert sum(counts) == 100
+    assert np.all(result.MOVE[9, :9] == 2) and np.all(result.MOVE[:9, 9] == 1)
+    assert np.all(np.isfinite(result.node_weight))
 
 
 @pytest.mark.parametrize("plane", [(2, 2), (3, 3), (4, 4), (6, 6), (13, 13), (3, 5), (7, 2)])
@@ -96,14 +102,19 @@ def _ridge(x, a, b, c, xe):
     return 1.0 - np.exp(-a * x) - np.exp(-b * np.abs(x - xe) ** c)
 
 
-def test_printed_c5_puts_22000_ft_at_i_d_1_42():
-    # E.3.2 prints h = 35,000 ... [1 - e^(-0.6975 I_d) - ...]; E.3.1 has 22,000 ft at 1.42.
-    assert 35000 * _ridge(1.42, 0.6975, 0.0175, 2.5, 19) == pytest.approx(22000, abs=5)
-
-
-def test_printed_c6_c7_miss_the_descent():
-    # 10,000 ft at I_d = 17.49 in E.3.1; the printed C6 = 0.0175, C7 = 2.5 give about 1,675 ft.
-    assert 35000 * _ridge(17.49, 0.6975, 0.0175, 2.5, 19) == pytest.approx(1675, abs=5)
+def test_fitted_ridge_follows_the_climb_and_the_descent():
+    # S7-03: the printed C5 = 0.6975 gives E.3.1's 22,000 ft at I_d = 1.42, the printed C6, C7
+    # miss the descent (1,675 ft where E.3.1 has 10,000 ft at I_d = 17.49). The core's fit
+    # of the table keeps the climb's C5 and follows both points within the largest residual
+    # docs/section7.md reports (2,458.8 ft), the descent well inside it.
+    fit = fit_ridge(TABLE)
+    climb = int(np.argmin(np.abs(fit.i_d - 1.42)))
+    descent = int(np.argmin(np.abs(fit.i_d - 17.49)))
+    assert fit.altitude[climb] == 22000 and fit.altitude[descent] == 10000
+    assert fit.constants["C5"] == pytest.approx(0.6975, abs=0.001)
+    assert abs(fit.altitude_fit[climb] - 22000) < 2458.8
+    assert abs(fit.altitude_fit[descent] - 10000) < 2458.8
+    assert abs(fit.altitude_fit[descent] - 10000) < abs(1675 - 10000) / 4
 
 
 def test_cross_section_constant_puts_the_edges_at_1000_ft():
