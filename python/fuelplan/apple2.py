@@ -137,6 +137,7 @@ def run_session(keyboard: TextIO = sys.stdin, printer: TextIO = sys.stdout,
     waypoints = []
     for number in range(1, nwp + 1):
         term.say(f"WAYPOINT NUMBER {number}")
+        # FIDELITY F-21: the distance from departure, as Table D-1 echoes it.
         heading, variation, distance = term.numbers("HEADING,VARIATION,DISTANCE FROM DEPARTURE", 3,
                                                     printed=False)
         count = int(term.numbers("NO. OF ALTITUDES WITH WEATHER", 1, printed=False)[0])

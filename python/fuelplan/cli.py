@@ -45,7 +45,7 @@ def _cmd_replay(args) -> int:
           f"{result.burn_evaluations}; 2% rule kept the constant move in {result.two_percent_kept} states")
     if args.answers == "as-run":
         print("  (answers as run: waypoint 2 at 25000 ft -22.0 F and waypoint 4 at 35000 ft -62.0 F,"
-              " where Table D-1 echoes -22.50 and -62.90; see docs/fidelity.md F-20)")
+              " where Table D-1 echoes -22.50 and -62.90; see docs/fidelity.md F-20)")  # FIDELITY F-20
     return 0
 
 

@@ -82,7 +82,10 @@ class Weather:
 
 @dataclass(frozen=True)
 class Waypoint:
-    """A waypoint of the route (Section 3.2): distance from departure, course, variation."""
+    """A waypoint of the route (Section 3.2): distance from departure, course, variation.
+
+    FIDELITY F-21: ``distance`` is from the departure point, as Table D-1 echoes it (E.1.2
+    item 14 prompts "Distance to Next Waypoint"); the first waypoint is the departure, at 0."""
 
     distance: float   #: nmi from the departure point
     heading: float    #: course heading, degrees
@@ -109,7 +112,8 @@ class Flight:
 
     ``altitude_nodes`` and ``velocity_nodes`` are a count (nodes spread by Section 4.2) or a
     strictly increasing list; ``distance_nodes`` is the count P. Altitudes are density
-    altitudes (ft), velocities true airspeeds (kt), weights pounds.
+    altitudes (ft), velocities true airspeeds (kt), weights pounds. FIDELITY F-22: node
+    (1,1,1) has the departure altitude and velocity, (1,1,P) the arrival's (the core).
     """
 
     title: str
@@ -248,7 +252,8 @@ class Plan:
 
     @property
     def iop_path(self) -> np.ndarray:
-        """IOP along the optimum path, nodes 1..P-1."""
+        """IOP along the optimum path, nodes 1..P-1. FIDELITY F-19: the path is IOP = OH*100 +
+        OV read node by node (step 4b's "V[OV(OH(1,1,1), OH(1,1,1), 2)]" read as a slip)."""
         k = np.arange(len(self.distance_nodes) - 1)
         return self.IOP[self.altitude_index[:-1] - 1, self.velocity_index[:-1] - 1, k]
 

@@ -19,7 +19,8 @@ from .export import plan_json  # noqa: F401  (the JSON of replay --json, kept im
 
 __all__ = ["ANSWERS", "TABLE_D1", "replay", "compare", "Comparison", "LineDiff"]
 
-#: The two answer files: as Table D-1 echoes them, and with the two temperatures the run used.
+#: The two answer files: as Table D-1 echoes them, and with the two temperatures the run used
+#: (FIDELITY F-20: -22.0 and -62.0 F where Table D-1 echoes -22.50 and -62.90; as-run is the default).
 ANSWERS = {"as-run": "answers_as_run.txt", "as-printed": "answers_as_printed.txt"}
 TABLE_D1 = "table_d1.txt"
 

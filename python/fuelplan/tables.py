@@ -2,11 +2,15 @@
 (Cessna 421C), recomputed through the core beside the printed FB_CAL column.
 
 The conditions each table was computed with are not all printed; the ones that reproduce
-it are documented in docs/fidelity.md (F-01, F-02, F-05):
+it are documented in docs/fidelity.md:
 
-* Table B-2: T = 3600 s, W = 11,000 lb (printed), ISA density at H, 1 kt = 6080/3600 ft/s.
-* Table B-4: T = 3600 s, W = 7,450 lb (MTOW; no weight is printed), rho0 = 0.002377,
-  1 kt = 6076.1155/3600 ft/s.
+* Table B-2: T = 3600 s, W = 11,000 lb (printed), ISA density at H (FIDELITY F-02),
+  1 kt = 6080/3600 ft/s (FIDELITY F-01); four rows stay half a pound off (FIDELITY F-05).
+* Table B-4: T = 3600 s, W = 7,450 lb (MTOW; no weight is printed), rho0 = 0.002377
+  (FIDELITY F-02), 1 kt = 6076.1155/3600 ft/s (FIDELITY F-01); one row is read as a misprint
+  of the speed (FIDELITY F-06).
+* The difference reported is core FB_CAL - printed FB_CAL, the printed % column used as
+  printed (FIDELITY F-08); the summary statistics are the population ones (FIDELITY F-07).
 """
 
 from __future__ import annotations
@@ -51,7 +55,7 @@ class TableCheck:
 
     @property
     def difference(self) -> np.ndarray:
-        """Core FB_CAL minus printed FB_CAL, lb."""
+        """Core FB_CAL minus printed FB_CAL, lb (FIDELITY F-08: not B.2's FB_REF - FB_CAL)."""
         return self.fb_cal - self.rows["fb_cal"]
 
 
@@ -81,7 +85,8 @@ def reproduce_all() -> list[TableCheck]:
 
 
 def summary(pct) -> dict[str, float]:
-    """Mean, standard deviation and variance (population) of a % column."""
+    """Mean, standard deviation and variance (population) of a % column (FIDELITY F-07:
+    Table B-4's printed SD is the sample one, a strict xfail)."""
     pct = [float(p) for p in pct]
     return {"mean": statistics.fmean(pct), "sd": statistics.pstdev(pct),
             "variance": statistics.pvariance(pct)}
