@@ -182,3 +182,26 @@ def test_to_dataframe_without_pandas_names_the_extra(sample_plan, monkeypatch):
     monkeypatch.setattr(importlib, "import_module", no_pandas)
     with pytest.raises(fuelplan.MissingExtraError, match=r"pip install fuelplan\[dataframe\]"):
         sample_plan.to_dataframe()
+
+
+# ---- the layers of docs/architecture.md -----------------------------------------------------
+
+LAYERS = ["errors", "_data", "_extras", "aircraft", "fuel", "flight", "flightfile", "section7",
+          "tables", "report", "export", "plots", "apple2", "replay", "cli"]
+
+
+def test_modules_import_only_lower_layers():
+    import re
+    from pathlib import Path
+
+    package = Path(__file__).resolve().parents[1] / "python" / "fuelplan"
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "architecture.md").read_text()
+    for name in LAYERS:
+        assert f"`{name}.py`" in doc, name
+    for rank, name in enumerate(LAYERS):
+        text = (package / f"{name}.py").read_text()
+        imports = re.findall(r"^\s*from \.(\w+) import", text, re.M)
+        imports += [m for line in re.findall(r"^\s*from \. import (.+)$", text, re.M)
+                    for m in re.split(r"[,\s]+", line.strip()) if m and m not in ("_wrapped", "_core")]
+        for imported in imports:
+            assert imported in LAYERS[:rank], f"{name}.py imports {imported}.py, a higher layer"
