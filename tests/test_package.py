@@ -202,6 +202,6 @@ def test_modules_import_only_lower_layers():
         text = (package / f"{name}.py").read_text()
         imports = re.findall(r"^\s*from \.(\w+) import", text, re.M)
         imports += [m for line in re.findall(r"^\s*from \. import (.+)$", text, re.M)
-                    for m in re.split(r"[,\s]+", line.strip()) if m and m not in ("_wrapped", "_core")]
+                    for m in re.split(r"[,\s]+", line.strip()) if m and m not in ("_wrapped", "_core", "__version__")]
         for imported in imports:
             assert imported in LAYERS[:rank], f"{name}.py imports {imported}.py, a higher layer"
