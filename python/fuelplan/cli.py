@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 
 from .errors import FuelplanError
+from .section7 import PLANE, POINTS
 
 
 def _cmd_tables(args) -> int:
@@ -172,7 +173,8 @@ def _plane(text: str) -> tuple[int, int]:
 
 
 #: --plane has one meaning in every command: the restricted-move plane (I_k x I_p nodes).
-_PLANE_HELP = "the restricted-move plane of Section 7, NKxNP nodes or N for NxN (default 10x10)"
+_PLANE_HELP = (f"the restricted-move plane of Section 7, NKxNP nodes or N for NxN "
+               f"(default {PLANE[0]}x{PLANE[1]})")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -208,7 +210,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", choices=["1982", "report"], help="override the file's mode")
     p.add_argument("--method", choices=["section4", "restricted-move"], default="section4",
                    help="the Section 4 dynamic program (default) or Section 7's restricted-move technique")
-    p.add_argument("--plane", type=_plane, default=(10, 10), metavar="NKxNP",
+    p.add_argument("--plane", type=_plane, default=PLANE, metavar="NKxNP",
                    help=_PLANE_HELP + "; with --method restricted-move only")
     out = p.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="print the plan as JSON (the schema of replay --json)")
@@ -229,7 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
                        "restricted-move technique of Section 7 (without and with Section 4.3's "
                        "constraints) and compare fuel (lb), time (min), path and fuel-burn calculations.")
     p.add_argument("flight", help="the flight file, e.g. fixtures/flights/handbook_300nmi.toml")
-    p.add_argument("--plane", type=_plane, default=(10, 10), metavar="NKxNP", help=_PLANE_HELP)
+    p.add_argument("--plane", type=_plane, default=PLANE, metavar="NKxNP", help=_PLANE_HELP)
     p.add_argument("--profile", metavar="CSV",
                    help="also fly this handbook table's profile through the fuel model")
     p.add_argument("--plot", metavar="FILE",
@@ -245,10 +247,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("table", nargs="?", default=str(HANDBOOK_TABLE),
                    help="a CSV with distance_nmi, altitude_ft, velocity_kt (default: the E.3.1 table)")
     p.add_argument("--trip", type=float, default=None, help="trip distance, nmi (default: the last row)")
-    p.add_argument("--points", type=int, default=19, help="number of I_d points (default 19)")
-    p.add_argument("--plane", type=_plane, default=(10, 10), metavar="N",
+    p.add_argument("--points", type=int, default=POINTS, help=f"number of I_d points (default {POINTS})")
+    p.add_argument("--plane", type=_plane, default=PLANE, metavar="N",
                    help="the restricted-move plane the constants are scaled to, N for NxN nodes "
-                   "(square; default 10)")
+                   f"(square; default {PLANE[0]})")
     p.add_argument("--toml", action="store_true", help="print the [ridge] table of an aircraft file")
     p.set_defaults(func=_cmd_fit)
 

@@ -29,7 +29,7 @@ from .aircraft import Aircraft
 from .errors import AircraftError, FlightInputError, InfeasibleFlightError, check_status
 from .flight import MODES, Flight, Plan, Update, freeze_arrays, plan, unreachable_as_nan
 
-__all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "RidgeFit", "RestrictedPlan", "MethodComparison",
+__all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "PLANE", "POINTS", "RidgeFit", "RestrictedPlan", "MethodComparison",
            "ComparisonRow", "read_handbook", "fit_ridge", "ridge_array", "plan_restricted_move",
            "fly_profile", "compare_methods", "move_count"]
 
@@ -43,6 +43,12 @@ _UNUSED = ("C8", "C9")
 
 #: E.3.1, the King Air 200 handbook table of a 300 nmi trip.
 HANDBOOK_TABLE = data_path("handbook", "king_air_200_300nmi.csv")
+
+
+#: Section 7.2's plane, I_k and I_p = 1..10, and E.3.2's 19 points of I_d: the defaults of
+#: every planner, fit and command.
+PLANE = (10, 10)
+POINTS = 19
 
 
 def move_count(nk: int, np_: int) -> int:
@@ -103,7 +109,7 @@ class RidgeFit:
 
 
 def fit_ridge(table: str | Path = HANDBOOK_TABLE, trip_distance: float | None = None,
-              points: int = 19, plane: int = 10) -> RidgeFit:
+              points: int = POINTS, plane: int = PLANE[0]) -> RidgeFit:
     """E.3.2: fit the ridge constants to a handbook climb/cruise/descent table (the core does
     the fit). ``trip_distance`` defaults to the table's last distance; ``points`` is the number
     of I_d points (19), ``plane`` the size of the (I_k, I_p) plane (10)."""
@@ -210,7 +216,7 @@ def _flight_arrays(flight: Flight):
             np.array([x.wind_speed for x in wx], dtype=f64), np.array([x.temperature for x in wx], dtype=f64))
 
 
-def plan_restricted_move(flight: Flight, plane: tuple[int, int] = (10, 10), constrained: bool = False,
+def plan_restricted_move(flight: Flight, plane: tuple[int, int] = PLANE, constrained: bool = False,
                          ridge: np.ndarray | None = None) -> RestrictedPlan:
     """Plan ``flight`` with the restricted-move technique of Section 7 on an nk x np plane.
 
@@ -302,7 +308,7 @@ def _section4_row(name: str, p: Plan) -> ComparisonRow:
                 p.distance_nodes, p.density_altitude, p.tas)
 
 
-def compare_methods(flight: Flight, plane: tuple[int, int] = (10, 10),
+def compare_methods(flight: Flight, plane: tuple[int, int] = PLANE,
                     profile: str | Path | None = None) -> MethodComparison:
     """Section 4 (as the flight gives it, and with as many distance nodes as the plane has
     diagonals when that differs) against the restricted-move planner without and with
