@@ -32,6 +32,9 @@ def test_plan_arrays_cannot_be_written(sample_plan):
     for name in ("W", "IOP", "IFLAG", "segment_burn", "pressure_altitude", "distance_nodes"):
         with pytest.raises(ValueError, match="read-only"):
             getattr(sample_plan, name)[0] = 0
+    updated = sample_plan.update(departure_weight=11800.0)
+    with pytest.raises(ValueError, match="read-only"):
+        updated.segment_burn[0] = 0.0
 
 
 def test_restricted_plan_and_fit_arrays_cannot_be_written():
@@ -121,6 +124,15 @@ def test_fit_ridge_plane_means_the_restricted_move_plane():
                          capture_output=True, text=True)
     assert run.returncode == 2 and "--plane" in run.stderr and len(run.stderr.splitlines()) == 1
     assert main(["fit-ridge", "--plane", "10x10", "--toml"]) == 0
+    run = subprocess.run([sys.executable, "-m", "fuelplan", "plan", str(APPENDIX_D), "--plane", "5x5"],
+                         capture_output=True, text=True)
+    assert run.returncode == 2 and run.stderr.splitlines() == [
+        "fuelplan: error: --plane: the restricted-move plane needs --method restricted-move"]
+    run = subprocess.run([sys.executable, "-m", "fuelplan", "plan", str(HANDBOOK), "--method",
+                          "restricted-move", "--plane", "5x4", "--json"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    doc = json.loads(run.stdout)
+    assert doc["plane"] == [5, 4] and len(doc["path"]) == 5 + 4 - 1
 
 
 # ---- a missing optional extra ---------------------------------------------------------------

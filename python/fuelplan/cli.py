@@ -77,6 +77,8 @@ def _cmd_plan(args) -> int:
     from .flight import plan
     from .flightfile import load_flight_file
 
+    if args.plane is not None and args.method != "restricted-move":
+        raise FuelplanError("--plane: the restricted-move plane needs --method restricted-move")
     plot = _plot_file(args)
     file = load_flight_file(args.flight)
     flight = file.flight
@@ -106,7 +108,7 @@ def _plan_restricted_move(args, flight, plot: Path | None) -> int:
     from . import export, report
     from .section7 import ComparisonRow, MethodComparison, plan_restricted_move
 
-    result = plan_restricted_move(flight, args.plane)
+    result = plan_restricted_move(flight, args.plane or PLANE)
     if args.json:
         print(json.dumps(export.restricted_json(result), indent=1))
     elif args.csv:
@@ -210,7 +212,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", choices=["1982", "report"], help="override the file's mode")
     p.add_argument("--method", choices=["section4", "restricted-move"], default="section4",
                    help="the Section 4 dynamic program (default) or Section 7's restricted-move technique")
-    p.add_argument("--plane", type=_plane, default=PLANE, metavar="NKxNP",
+    p.add_argument("--plane", type=_plane, default=None, metavar="NKxNP",
                    help=_PLANE_HELP + "; with --method restricted-move only")
     out = p.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="print the plan as JSON (the schema of replay --json)")
