@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import fuelplan
-from fuelplan.flight import W_UNREACHABLE, Flight, Waypoint, Weather, plan
+from fuelplan.flight import W_UNREACHABLE, Flight, plan
 from fuelplan.flightfile import FlightFile, load_flight, load_flight_file
 
 from conftest import FIXTURES
