@@ -1,4 +1,5 @@
-"""Every docs/fidelity.md entry carries a ``FIDELITY F-nn`` marker where the code (or the
+"""Every docs/fidelity.md entry (and every F-nn entry of the pages it points to, such as
+docs/weather.md) carries a ``FIDELITY F-nn`` marker where the code (or the
 fixture) applies it, so that a reading of the report can be found from both sides."""
 
 import re
@@ -7,7 +8,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-ENTRIES = sorted(set(re.findall(r"^\*\*(F-\d\d) ", (ROOT / "docs" / "fidelity.md").read_text(), re.M)))
+ENTRIES = sorted({entry for page in (ROOT / "docs").glob("*.md")
+                  for entry in re.findall(r"^\*\*(F-\d\d) ", page.read_text(), re.M)})
 
 # Entries whose marker belongs in a Fortran file the Fortran-core restructuring (issue 16) is
 # rewriting; the lead adds them after that merge, and each xfail must then be removed.

@@ -161,6 +161,27 @@ def _cmd_fit(args) -> int:
     return 0
 
 
+def _cmd_winds(args) -> int:
+    from datetime import date
+
+    from .errors import FlightInputError
+    from .report import winds_report
+    from .winds import load_fb
+
+    ref = None
+    if args.reference:
+        try:
+            ref = date.fromisoformat(args.reference)
+        except ValueError:
+            raise FlightInputError(f"--reference: {args.reference!r} is not a date YYYY-MM-DD") from None
+    b = load_fb(args.bulletin, reference=ref)
+    if args.json:
+        print(json.dumps(b.rows(args.station), indent=1))
+    else:
+        print(winds_report(b, args.station), end="")
+    return 0
+
+
 def _plane(text: str) -> tuple[int, int]:
     """--plane NKxNP (or N for N x N): the restricted-move plane of Section 7, in nodes."""
     try:
@@ -256,9 +277,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--toml", action="store_true", help="print the [ridge] table of an aircraft file")
     p.set_defaults(func=_cmd_fit)
 
-    from .winds import add_parser as add_winds_parser  # fuelplan winds BULLETIN (issue 17)
-
-    add_winds_parser(sub)
+    p = sub.add_parser("winds", help="decode an NWS FB winds and temperatures aloft bulletin",
+                       description="Decode an FB bulletin (FBUS31/33/35 and the like) and print "
+                       "each station's levels: altitude ft, true direction deg (from), speed kt, "
+                       "temperature C.")
+    p.add_argument("bulletin", help="the bulletin text file, e.g. fixtures/weather/fbus31_2026-04-15.txt")
+    p.add_argument("--station", metavar="ID", help="only this station, e.g. MEM")
+    p.add_argument("--reference", metavar="YYYY-MM-DD",
+                   help="the UTC date the header's day of month belongs near (default: a "
+                   "YYYY-MM-DD in the file name, else today)")
+    p.add_argument("--json", action="store_true",
+                   help="print a JSON list of {station, altitude_ft, direction_deg (true), "
+                   "speed_kt, temperature_c (C, null where none)}")
+    p.set_defaults(func=_cmd_winds)
     return parser
 
 

@@ -1,6 +1,6 @@
 """Text reports: the printer output of the Apple II program (E.1.3) in the layout of
-Table D-1, and the Section 7 reports (restricted-move plan, comparison of the planners,
-ridge fit) in the same manner.
+Table D-1, the Section 7 reports (restricted-move plan, comparison of the planners, ridge
+fit) in the same manner, and the table of a decoded winds-aloft bulletin.
 
 Numbers are written with the printed field widths of Table D-1 (the Apple II's FORTRAN
 formats as the sample shows them), so a replay can be compared with the printed table
@@ -13,9 +13,10 @@ import numpy as np
 
 from .flight import Flight, Plan, UpdatedPath
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
+from .winds import Bulletin
 
 __all__ = ["waypoint_echo", "node_lists", "results", "path_fuel_burn", "updated_path", "full_report",
-           "restricted_report", "method_comparison_report", "ridge_fit_report"]
+           "restricted_report", "method_comparison_report", "ridge_fit_report", "winds_report"]
 
 
 def waypoint_echo(flight: Flight) -> list[str]:
@@ -178,3 +179,32 @@ def ridge_fit_report(fit: RidgeFit) -> str:
               f"largest: {np.max(np.abs(fit.altitude_residual)):.1f} ft, "
               f"{np.max(np.abs(fit.velocity_residual)):.2f} kt"]
     return "\n".join(lines) + "\n"
+
+
+# ----------------------------------------------------------------------------- winds aloft
+
+def winds_report(bulletin: Bulletin, station: str | None = None) -> str:
+    """The text table of ``fuelplan winds``: one line per station and level with data."""
+    b = bulletin
+    head = [f"{b.heading} {b.product}".strip() + f"  ({b.source})",
+            f"issued {b.issued:%Y-%m-%d %H:%MZ}"
+            + (f", data based on {b.data_time:%Y-%m-%d %H:%MZ}" if b.data_time else ""),
+            f"valid {b.valid:%Y-%m-%d %H:%MZ}, for use {b.use_from:%Y-%m-%d %H:%MZ} "
+            f"to {b.use_to:%Y-%m-%d %H:%MZ}",
+            "altitudes: ft MSL below 18,000 ft, pressure altitude (flight level) from 18,000 ft; "
+            "direction: true, from; L&V = light and variable (under 5 kt)",
+            f"{'station':<8}{'altitude ft':>12}{'direction deg':>15}{'speed kt':>10}"
+            f"{'temperature C':>15}"]
+    b.rows(station)  # checks the station
+    for sid in ([station.upper()] if station else list(b.stations)):
+        for lv in b.stations[sid].levels:
+            if lv.light_and_variable:
+                d, s = "L&V", "<5"
+            else:
+                d = f"{lv.direction_deg:.0f}"
+                s = f"{lv.speed_kt:.0f}" + ("+" if lv.speed_at_least else "")
+            t = "" if lv.temperature_c is None else f"{lv.temperature_c:+.0f}"
+            head.append(f"{sid:<8}{lv.altitude_ft:>12.0f}{d:>15}{s:>10}{t:>15}")
+    if any(lv.speed_at_least for st in b.stations.values() for lv in st.levels):
+        head.append("199+ = 199 kt or more (the bulletin's 7799-style group)")
+    return "\n".join(head) + "\n"
