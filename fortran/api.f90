@@ -25,6 +25,8 @@ module fuelplan_api
     status_last, status_code_name, flight_option_count, flight_option_name, &
     fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, &
     restricted_move_plan, ridge_constants_fit, move_model_check
+  ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
+  public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit
 
 contains
 
@@ -374,4 +376,175 @@ contains
       wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
       max_burn_rel, max_time_diff, status, message)
   end subroutine move_model_check
+
+  ! ---------------------------------------------------------------------------------------
+  ! Issue 11: the B767-300ER of Franco et al. (the polar jet, fortran/jet_model.f90), the
+  ! level-flight performance table (fortran/performance.f90) and the turbojet form fitted to
+  ! the B767 (fortran/turbojet_fit.f90).
+  ! ---------------------------------------------------------------------------------------
+
+  !> Complete an aircraft's derived constants in place before check_aircraft. For the polar
+  !> jet: SW (ft^2) from S_REF (m^2), and VNE (kt TAS), when 0, the envelope's highest TAS
+  !> (MMO at the crossover altitude, F-74); its own constants are checked. Other forms: none.
+  subroutine aircraft_derive(engine, ac, status, message)
+    use fp_status, only: FP_ERR_AIRCRAFT
+    use fp_aircraft, only: IX_SW, IX_VNE, ENGINE_POLAR_JET, IX_S_REF, IX_T_SL, IX_C_SL, IX_MMO, IX_VMO, IX_HMAX
+    use fp_jet_model, only: M_PER_FT, envelope_tas_max
+    integer, intent(in) :: engine
+    real(dp), intent(inout) :: ac(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (size(ac) /= NAC) then
+      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size'); return
+    end if
+    if (engine /= ENGINE_POLAR_JET) return
+    if (.not. (ac(IX_S_REF) > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'S_REF: must be positive'); return
+    else if (.not. (ac(IX_T_SL) > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'T_SL: must be positive'); return
+    else if (.not. (ac(IX_C_SL) > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'C_SL: must be positive'); return
+    else if (.not. (ac(IX_MMO) > 0.0_dp .and. ac(IX_MMO) < 1.0_dp)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'MMO: must be between 0 and 1'); return
+    else if (.not. (ac(IX_VMO) > 0.0_dp .and. ac(IX_HMAX) > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'VMO, HMAX: must be positive'); return
+    end if
+    ac(IX_SW) = ac(IX_S_REF) / M_PER_FT**2
+    if (.not. (ac(IX_VNE) > 0.0_dp)) ac(IX_VNE) = envelope_tas_max(ac)
+  end subroutine aircraft_derive
+
+  !> Level-flight performance at ISA of points (h(i) ft, v(i) kt TAS) at weight w (lb):
+  !> fuel flow (lb/h), drag (lbf), maximum thrust (lbf) and fuel flow (lb/h), Mach, CAS (kt),
+  !> C_L and limit (0 within, 1 drag above the maximum thrust, 2 beyond VMO/MMO/HMAX).
+  !> fps_per_kt is the knot of the report's forms (F-01; Table B-2 took 6080/3600).
+  subroutine level_performance(engine, ac, h, v, w, fps_per_kt, flow, drag, thrust_max, flow_max, mach, &
+      cas, cl, limit, status, message)
+    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+    use fp_performance, only: level_point
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), h(:), v(:)
+    real(dp), intent(in) :: w, fps_per_kt
+    real(dp), intent(inout) :: flow(:), drag(:), thrust_max(:), flow_max(:), mach(:), cas(:), cl(:)
+    integer, intent(inout) :: limit(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i, n
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    n = size(h)
+    if (any([size(v), size(flow), size(drag), size(thrust_max), size(flow_max), size(mach), size(cas), &
+             size(cl), size(limit)] /= n)) then
+      call set_error(status, message, FP_ERR_SIZE, 'performance: arrays of different sizes'); return
+    end if
+    if (.not. (w > 0.0_dp .and. ieee_is_finite(w))) then
+      call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive finite weight in lb'); return
+    end if
+    if (.not. (fps_per_kt > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt: must be positive'); return
+    end if
+    do i = 1, n
+      if (.not. (ieee_is_finite(h(i)) .and. h(i) >= 0.0_dp .and. h(i) <= 65616.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 65,616 ft (the ISA to 20 km)'); return
+      end if
+      if (.not. (ieee_is_finite(v(i)) .and. v(i) > 0.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'tas: must be a positive finite speed in kt'); return
+      end if
+      call level_point(engine, ac, h(i), v(i), w, fps_per_kt, flow(i), drag(i), thrust_max(i), flow_max(i), &
+        mach(i), cas(i), cl(i), limit(i))
+    end do
+  end subroutine level_performance
+
+  !> True airspeed (kt) of Mach numbers mach(i) at ISA altitudes h(i) (ft).
+  subroutine tas_for_mach(h, mach, v, status, message)
+    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+    use fp_jet_model, only: M_PER_FT, MPS_PER_KT, isa, speed_of_sound
+    real(dp), intent(in) :: h(:), mach(:)
+    real(dp), intent(inout) :: v(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: temp, p, rho
+    integer :: i
+    status = FP_OK
+    message = ''
+    if (size(mach) /= size(h) .or. size(v) /= size(h)) then
+      call set_error(status, message, FP_ERR_SIZE, 'tas_for_mach: arrays of different sizes'); return
+    end if
+    do i = 1, size(h)
+      if (.not. (mach(i) > 0.0_dp .and. mach(i) < 1.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'mach: must be between 0 and 1'); return
+      end if
+      if (.not. (ieee_is_finite(h(i)) .and. h(i) >= 0.0_dp .and. h(i) <= 65616.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 65,616 ft (the ISA to 20 km)'); return
+      end if
+      call isa(h(i) * M_PER_FT, temp, p, rho)
+      v(i) = mach(i) * speed_of_sound(temp) / MPS_PER_KT
+    end do
+  end subroutine tas_for_mach
+
+  !> The polar jet's thrust ceiling (ft, ISA) at weight w (lb) with a residual rate of climb
+  !> roc_fpm (ft/min): the highest altitude where some speed of the envelope climbs at roc.
+  subroutine jet_ceiling(engine, ac, w, roc_fpm, ceiling_ft, status, message)
+    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+    use fp_status, only: FP_ERR_AIRCRAFT
+    use fp_aircraft, only: ENGINE_POLAR_JET
+    use fp_jet_model, only: M_PER_FT, KG_PER_LB, G0, thrust_ceiling
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:)
+    real(dp), intent(in) :: w, roc_fpm
+    real(dp), intent(out) :: ceiling_ft
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    ceiling_ft = 0.0_dp
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    if (engine /= ENGINE_POLAR_JET) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the thrust ceiling needs the polar jet model'); return
+    end if
+    if (.not. (w > 0.0_dp .and. ieee_is_finite(w) .and. roc_fpm >= 0.0_dp .and. ieee_is_finite(roc_fpm))) then
+      call set_error(status, message, FP_ERR_VALUE, 'weight, rate of climb: must be finite, weight positive'); return
+    end if
+    ceiling_ft = thrust_ceiling(ac, w * KG_PER_LB * G0, roc_fpm * M_PER_FT / 60.0_dp) / M_PER_FT
+  end subroutine jet_ceiling
+
+  !> fp_turbojet_fit's fit_turbojet: the report's turbojet constants acm (NAC) fitted to the
+  !> polar jet ac over hgrid (ft) x mgrid x wgrid (lb), C_L at most cl_max; sched(5) the
+  !> maximum-flow rows' speeds (takeoff Mach; climb CAS kt, Mach; cruise CAS kt, Mach).
+  !> Per point (h fastest, then Mach, then weight): used, v_kt, cl, ref_flow and fit_flow
+  !> (lb/h); a_sd (%), lam_sd(2) (%), npts.
+  subroutine turbojet_constants_fit(engine, ac, hgrid, mgrid, wgrid, cl_max, sched, acm, used, v_kt, cl, &
+      ref_flow, fit_flow, a_sd, lam_sd, npts, status, message)
+    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+    use fp_status, only: FP_ERR_AIRCRAFT
+    use fp_aircraft, only: ENGINE_POLAR_JET
+    use fp_turbojet_fit, only: fit_turbojet
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), hgrid(:), mgrid(:), wgrid(:), sched(:)
+    real(dp), intent(in) :: cl_max
+    real(dp), intent(inout) :: acm(:), v_kt(:), cl(:), ref_flow(:), fit_flow(:), lam_sd(:)
+    integer, intent(inout) :: used(:)
+    real(dp), intent(out) :: a_sd
+    integer, intent(out) :: npts, status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: acm_(NAC), lam(2)
+    a_sd = 0.0_dp
+    npts = 0
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    if (engine /= ENGINE_POLAR_JET) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the turbojet fit needs the polar jet model'); return
+    end if
+    if (size(acm) /= NAC .or. size(sched) /= 5 .or. size(lam_sd) /= 2) then
+      call set_error(status, message, FP_ERR_SIZE, 'turbojet fit: acm must have NAC, sched 5, lam_sd 2 elements')
+      return
+    end if
+    if (.not. (cl_max > 0.0_dp) .or. any(.not. ieee_is_finite(sched)) .or. any(sched < 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'turbojet fit: cl_max and the schedule must be positive'); return
+    end if
+    call fit_turbojet(ac, hgrid, mgrid, wgrid, cl_max, sched, acm_, used, v_kt, cl, ref_flow, fit_flow, &
+      a_sd, lam, npts, status, message)
+    acm = acm_
+    lam_sd = lam
+  end subroutine turbojet_constants_fit
 end module fuelplan_api

@@ -82,6 +82,27 @@ def _cmd_plan(args) -> int:
     return 0
 
 
+def _cmd_performance(args) -> int:
+    from .aircraft import load_aircraft
+    from .fuel import FPS_PER_KT
+    from .performance import cli_rows, format_table, rows_json
+
+    aircraft = load_aircraft(args.aircraft)
+    fps = FPS_PER_KT if args.nmi_ft is None else args.nmi_ft / 3600.0
+    rows = cli_rows(aircraft, args.weight, args.altitude, args.mach, args.tas, fps_per_kt=fps)
+    if args.json:
+        print(json.dumps(rows_json(rows), indent=1))
+    else:
+        print(format_table(aircraft, rows), end="")
+    return 0
+
+
+def _cmd_fit_turbojet(args) -> int:
+    from .turbojet_fit import cli
+
+    return cli(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuelplan",
@@ -127,6 +148,37 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true",
                    help="print a JSON list of rows (table, rpm, mp, h, v, fb_ref, fb_cal_printed, fb_cal)")
     p.set_defaults(func=_cmd_tables)
+
+    p = sub.add_parser("performance", help="level-flight performance table of an aircraft (ISA)",
+                       description="Level, unaccelerated flight at ISA: fuel flow (lb/h), drag (lbf), maximum "
+                       "thrust (lbf) and fuel flow (lb/h), TAS, CAS (kt), Mach, C_L and specific range (nmi/lb), "
+                       "at every altitude with every Mach number (or TAS).")
+    p.add_argument("aircraft", help="a shipped aircraft (king_air_200, cessna_421c, b767_300er, "
+                   "b767_300er_mitre) or an aircraft .toml file")
+    p.add_argument("--weight", type=float, metavar="LB", help="aircraft weight, lb (default: MTOW)")
+    p.add_argument("--altitude", type=float, nargs="+", metavar="FT", help="ISA altitudes, ft")
+    speed = p.add_mutually_exclusive_group()
+    speed.add_argument("--mach", type=float, nargs="+", metavar="M", help="Mach numbers")
+    speed.add_argument("--tas", type=float, nargs="+", metavar="KT", help="true airspeeds, kt")
+    p.add_argument("--nmi-ft", type=float, metavar="FT", help="the nautical mile (ft) the report's forms take "
+                   "for the knot: 6076.1155 (default, the planner's) or 6080 (Table B-2's, fidelity F-01)")
+    p.add_argument("--json", action="store_true", help="print a JSON list of rows (altitude_ft, tas_kt, mach, "
+                   "cas_kt, weight_lb, fuel_flow_lb_h, specific_range_nmi_per_lb, ...)")
+    p.set_defaults(func=_cmd_performance)
+
+    p = sub.add_parser("fit-turbojet", help="fit the report's turbojet form to the B767-300ER model",
+                       description="Determine the turbojet constants of CR-3533 Appendix A.1 (K1, K2, K7..K14, "
+                       "A1..A5, WFIDLE) from the Franco et al. B767-300ER model by least squares over a stated "
+                       "envelope, and print the accuracy table in the layout of Table B-2 (lb/h).")
+    p.add_argument("--aircraft", default="b767_300er", help="the polar-jet aircraft (default b767_300er)")
+    p.add_argument("--toml", metavar="FILE", help="write the fitted aircraft file, e.g. "
+                   "fixtures/aircraft/b767_300er_mitre.toml")
+    p.add_argument("--mach-max", type=float, metavar="M", help="highest Mach of the grid (default 0.80; grid "
+                   "from 0.50 in steps of 0.02)")
+    p.add_argument("--cl-max", type=float, metavar="CL", help="highest lift coefficient kept (default 0.6)")
+    p.add_argument("--alt-max", type=float, metavar="FT", help="highest altitude of the grid, ft (default 40000; "
+                   "grid from 10000 in steps of 2000)")
+    p.set_defaults(func=_cmd_fit_turbojet)
 
     from .section7 import add_parsers  # compare-methods, fit-ridge (Section 7)
 
