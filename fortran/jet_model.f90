@@ -33,7 +33,7 @@ module fp_jet_model
 
   public :: isa, speed_of_sound, compressibility_k, drag_coefficient, polar_drag, max_thrust, &
     specific_fuel_consumption, cas_from_tas, tas_from_cas, level_flight, envelope_ok, thrust_ceiling, &
-    envelope_tas_max, isa_pressure_altitude, slug_ft3_to_si, polar_jet_burn, node_in_envelope
+    envelope_tas_max, isa_pressure_altitude, slug_ft3_to_si, polar_jet_state, node_in_envelope
 
 contains
 
@@ -248,31 +248,25 @@ contains
     slug_ft3_to_si = rho * (KG_PER_LB * G0 / M_PER_FT) / M_PER_FT**3
   end function slug_ft3_to_si
 
-  !> The polar jet's move in the planner's units (Section 2's energy balance, Figure 2-1's
-  !> terms with the paper's drag): from (h1, v1) to (h2, v2) (ft, kt TAS) in t s at weight w
-  !> (lb), in air of mean density rho (slug/ft^3) and mean temperature temp_f (deg F).
-  !>   F_n = D(C_L, M) + W/(2g) (V2^2 - V1^2)/(T V_T) + W (h2 - h1)/(T V_T)   (lbf)
-  !>   B = c max(F_n, 0) T, c of (15)-(16) in lb/(lbf s) = c_SI g0; idle thrust 0 (F-78)
-  !> fps_per_kt is the knot of V_T, ke_fps_per_kt and ke_g those of the kinetic term (F-28).
-  !> Out: fn (lbf), the maximum thrust tmax (lbf) at the mean condition, and b (lb). The
-  !> pressure is the ideal gas's p = rho R Theta, as A-14 builds rho from the flight level.
-  pure subroutine polar_jet_burn(ac, h1, h2, v1, v2, t, w, rho, temp_f, fps_per_kt, ke_fps_per_kt, ke_g, &
-      fn, tmax, b)
-    real(dp), intent(in) :: ac(NAC), h1, h2, v1, v2, t, w, rho, temp_f, fps_per_kt, ke_fps_per_kt, ke_g
-    real(dp), intent(out) :: fn, tmax, b
-    real(dp) :: temp, rho_si, v, mach, d, cl, vt, theta
+  !> The polar jet at a segment's mean condition, in the planner's units: mean true airspeed
+  !> v (kt), density rho (slug/ft^3), temperature temp_f (deg F), weight w (lb). Out: the drag
+  !> (lbf) of (11)-(12), the maximum thrust tmax (lbf) of (13)-(14) and c (lb/(lbf s)) of
+  !> (15)-(16) (c_SI x g0). The pressure is the ideal gas's p = rho R Theta, as A-14 builds
+  !> rho from the flight level and the temperature (F-76).
+  pure subroutine polar_jet_state(ac, v, rho, temp_f, w, drag, tmax, c)
+    real(dp), intent(in) :: ac(NAC), v, rho, temp_f, w
+    real(dp), intent(out) :: drag, tmax, c
+    real(dp) :: temp, rho_si, vs, mach, d, cl, theta
     temp = (temp_f + 459.67_dp) / 1.8_dp
     theta = temp / T_SL_ISA
     rho_si = slug_ft3_to_si(rho)
-    v = 0.5_dp * (v1 + v2) * MPS_PER_KT
-    mach = v / speed_of_sound(temp)
-    call polar_drag(ac, rho_si, v, w * KG_PER_LB * G0, mach, d, cl)
-    vt = 0.5_dp * (v1 + v2) * fps_per_kt
-    fn = d / N_PER_LBF + w / (2.0_dp * ke_g) * ((v2 * ke_fps_per_kt)**2 - (v1 * ke_fps_per_kt)**2) / (t * vt) &
-      + w / (t * vt) * (h2 - h1)
+    vs = v * MPS_PER_KT
+    mach = vs / speed_of_sound(temp)
+    call polar_drag(ac, rho_si, vs, w * KG_PER_LB * G0, mach, d, cl)
+    drag = d / N_PER_LBF
     tmax = max_thrust(ac, rho_si * R_AIR * temp / P_SL_ISA, theta, mach) / N_PER_LBF
-    b = specific_fuel_consumption(ac, theta, mach) * G0 * max(fn, 0.0_dp) * t
-  end subroutine polar_jet_burn
+    c = specific_fuel_consumption(ac, theta, mach) * G0
+  end subroutine polar_jet_state
 
   !> A node within the envelope (F-74): true airspeed v (kt) in air of density rho (slug/ft^3)
   !> and temperature temp_f (deg F); Mach, CAS and the pressure altitude from p = rho R Theta.
