@@ -17,7 +17,9 @@ np_inc = include_directories(incdir_numpy, incdir_f2py)
 
 # The core never traps on floating-point exceptions (and gfortran's -ffpe-trap has no effect
 # in an extension module): saying so lets the dynamic program's masked loops vectorise.
-fortran_args = fc.get_supported_arguments('-fno-trapping-math')
+# -frecursive keeps every local array on the stack (never gfortran's implicit static storage),
+# so that plans may run in several threads at once with the GIL released.
+fortran_args = fc.get_supported_arguments('-fno-trapping-math', '-frecursive')
 if get_option('buildtype') == 'debug'
   # -fcheck=all alone trips on the wrapper's recursion guard (build-facts.md)
   fortran_args += fc.get_supported_arguments('-fcheck=all,no-recursion', '-Wall', '-Wextra',
@@ -30,14 +32,20 @@ core_sources = files(
   'fortran/status.f90',
   'fortran/aircraft.f90',
   'fortran/atmosphere.f90',
+  'fortran/jet_model.f90',
   'fortran/fuel_burn.f90',
+  'fortran/performance.f90',
+  'fortran/turbojet_fit.f90',
   'fortran/weather.f90',
   'fortran/matrix.f90',
+  'fortran/problem.f90',
   'fortran/dynamic_program.f90',
+  'fortran/path.f90',
   'fortran/ridge.f90',
   'fortran/route_weather.f90',
   'fortran/restricted_move.f90',
   'fortran/flight.f90',
+  'fortran/planner.f90',
   'fortran/api.f90',
 )
 # Only the facade is seen by f90wrap.
@@ -98,6 +106,8 @@ py.install_sources(
   'python/fuelplan/plots.py',
   'python/fuelplan/section7.py',
   'python/fuelplan/winds.py',
+  'python/fuelplan/performance.py',
+  'python/fuelplan/turbojet_fit.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

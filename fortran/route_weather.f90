@@ -7,9 +7,9 @@ module fp_route_weather
   use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_ORDER, FP_ERR_VALUE, set_error
   use fp_aircraft, only: NAC
-  use fp_weather, only: NCOEF, fit_waypoints, interpolate_coefficients
+  use fp_weather, only: NCOEF, fit_waypoints, coefficients_at
   use fp_matrix, only: strictly_increasing
-  use fp_dynamic_program, only: problem, apply_mode
+  use fp_problem, only: problem, apply_mode, set_aircraft
   implicit none
   private
 
@@ -18,11 +18,13 @@ module fp_route_weather
 contains
 
   !> A problem holding, at each distance d(k) (nmi, strictly increasing, d(1) = 0 and the last
-  !> the arrival waypoint), the weather coefficients and courses; no node matrix (m = n = 0).
+  !> the arrival waypoint), the weather coefficients and courses; no node matrix (m = n = 0);
+!> climb_gradient is step 2a(4)'s limit.
   !> The waypoints are taken as already checked by build_problem.
   pure subroutine weather_problem(engine, ac, mode, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, d, pb, status, message)
+      wx_alt, wx_dir, wx_speed, wx_temp, d, climb_gradient, pb, status, message)
     integer, intent(in) :: engine, mode
+    real(dp), intent(in) :: climb_gradient
     real(dp), intent(in) :: ac(NAC)
     real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
     integer, intent(in) :: wx_count(:)
@@ -49,10 +51,10 @@ contains
     call fit_waypoints(wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, wpcoef, status, message)
     if (status /= FP_OK) return
 
-    pb%engine = engine
+    call set_aircraft(pb, engine, ac)
     pb%mode = mode
-    pb%ac = ac
     pb%p = p
+    pb%climb_gradient = climb_gradient
     allocate (pb%d(p), pb%coef(NCOEF, p), pb%course_out(p), pb%course_in(p))
     pb%d = d
     pb%d(p) = wp_dist(nwp)
@@ -62,13 +64,7 @@ contains
       do w = 1, nwp
         if (wp_dist(w) <= pb%d(k)) wp_before(k) = w
       end do
-      w = wp_before(k)
-      if (w == nwp .or. pb%d(k) == wp_dist(w)) then
-        pb%coef(:, k) = wpcoef(:, w)
-      else
-        pb%coef(:, k) = interpolate_coefficients(wpcoef(:, w), wpcoef(:, w + 1), wp_dist(w), &
-          wp_dist(w + 1), pb%d(k))
-      end if
+      pb%coef(:, k) = coefficients_at(wpcoef, wp_dist, wp_before(k), pb%d(k))
     end do
     call apply_mode(pb, wp_heading, wp_before)
   end subroutine weather_problem
