@@ -46,6 +46,7 @@ core_sources = files(
   'fortran/restricted_move.f90',
   'fortran/flight.f90',
   'fortran/planner.f90',
+  'fortran/procedures.f90',
   'fortran/api.f90',
 )
 # Only the facade is seen by f90wrap.

@@ -27,6 +27,10 @@ module fuelplan_api
     restricted_move_plan, ridge_constants_fit, move_model_check
   ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
   public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit
+  ! Issue 12 (the standard procedures of Franco et al.): the block at the end of this file.
+  public :: procedure_columns, procedure_results, procedure_speeds, procedure_climb, procedure_climb_optimize, &
+    procedure_climb_optimum, procedure_descent, procedure_descent_optimize, procedure_descent_optimum, &
+    procedure_cruise, procedure_cruise_optimum
 
 contains
 
@@ -547,4 +551,284 @@ contains
     acm = acm_
     lam_sd = lam
   end subroutine turbojet_constants_fit
+  ! ---------------------------------------------------------------------------------------
+  ! Issue 12: the standard procedures of Franco, Valenzuela and Rivas and their optima
+  ! (fortran/procedures.f90), for the polar jet; SI throughout: weights N, altitudes m,
+  ! speeds m/s (CAS where named cas, else TAS), distances m, times s. A profile prof is
+  ! (rows, procedure_columns()): t, x, h, V, m, gamma, rating, Mach, CAS; np rows are filled.
+  ! res has procedure_results() entries, named in fortran/procedures.f90 for each routine.
+  ! ---------------------------------------------------------------------------------------
+
+  !> The number of columns of a procedure profile.
+  integer function procedure_columns()
+    use fp_procedures, only: NCOL
+    procedure_columns = NCOL
+  end function procedure_columns
+
+  !> The length of a procedure result array.
+  integer function procedure_results()
+    use fp_procedures, only: NRES
+    procedure_results = NRES
+  end function procedure_results
+
+  !> Speeds of law (1 constant CAS, 2 constant Mach) of value (CAS m/s, or Mach) at altitudes
+  !> h (m): TAS (m/s), CAS (m/s) and Mach.
+  subroutine procedure_speeds(law, value, h, tas, cas, mach, status, message)
+    use fp_jet_model, only: isa, speed_of_sound, cas_from_tas
+    use fp_procedures, only: law_speed
+    integer, intent(in) :: law
+    real(dp), intent(in) :: value, h(:)
+    real(dp), intent(inout) :: tas(:), cas(:), mach(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: temp, p, rho
+    integer :: i
+    status = FP_OK
+    message = ''
+    if (any([size(tas), size(cas), size(mach)] /= size(h))) then
+      call set_error(status, message, FP_ERR_SIZE, 'speeds: arrays of different sizes'); return
+    end if
+    if (law /= 1 .and. law /= 2) then
+      call set_error(status, message, FP_ERR_VALUE, 'law: 1 (constant CAS) or 2 (constant Mach)'); return
+    end if
+    if (.not. (value > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'speed: must be positive'); return
+    end if
+    do i = 1, size(h)
+      if (.not. (h(i) >= 0.0_dp .and. h(i) <= 20000.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 20,000 m (the ISA)'); return
+      end if
+      call isa(h(i), temp, p, rho)
+      tas(i) = law_speed(law, value, h(i))
+      cas(i) = cas_from_tas(tas(i), p, temp)
+      mach(i) = tas(i) / speed_of_sound(temp)
+    end do
+  end subroutine procedure_speeds
+
+  !> The checks every procedure shares: a polar jet, sizes, a positive weight, altitudes in the
+  !> ISA's 0 to 20 km.
+  subroutine procedure_check(engine, ac, w, alts, prof, res, status, message)
+    use fp_aircraft, only: ENGINE_POLAR_JET
+    use fp_status, only: FP_ERR_AIRCRAFT
+    use fp_procedures, only: NCOL, NRES
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w, alts(:), prof(:, :), res(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    if (engine /= ENGINE_POLAR_JET) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the procedures need the polar jet model (a &
+        &maximum thrust T_M(V, h) and a drag polar)'); return
+    end if
+    if (size(prof, 2) /= NCOL .or. size(res) /= NRES) then
+      call set_error(status, message, FP_ERR_SIZE, 'procedure arrays: prof needs procedure_columns() columns, &
+        &res procedure_results() entries'); return
+    end if
+    if (.not. (w > 0.0_dp .and. w < 1.0e8_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive weight in N'); return
+    end if
+    if (any(.not. (alts >= 0.0_dp .and. alts <= 20000.0_dp))) then
+      call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 20,000 m (the ISA)'); return
+    end if
+  end subroutine procedure_check
+
+  !> Initial and final TAS (m/s) of a climb (CAS cas_i at h_i, Mach mach_f at h_f) or of a
+  !> descent (Mach mach_i at h_i, CAS cas_f at h_f).
+  subroutine end_speeds(descent, h_i, s_i, h_f, s_f, v_i, v_f, status, message)
+    use fp_procedures, only: law_speed, LAW_CAS, LAW_MACH
+    logical, intent(in) :: descent
+    real(dp), intent(in) :: h_i, s_i, h_f, s_f
+    real(dp), intent(out) :: v_i, v_f
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    v_i = 0.0_dp
+    v_f = 0.0_dp
+    if (.not. (s_i > 0.0_dp .and. s_f > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'end speeds: must be positive'); return
+    end if
+    if (descent) then
+      if (.not. (h_i > h_f .and. s_i < 1.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'descent: h_i must be above h_f, mach_i below 1'); return
+      end if
+      v_i = law_speed(LAW_MACH, s_i, h_i)
+      v_f = law_speed(LAW_CAS, s_f, h_f)
+    else
+      if (.not. (h_f > h_i .and. s_f < 1.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'climb: h_f must be above h_i, mach_f below 1'); return
+      end if
+      v_i = law_speed(LAW_CAS, s_i, h_i)
+      v_f = law_speed(LAW_MACH, s_f, h_f)
+    end if
+  end subroutine end_speeds
+
+  !> Section 4.1's CAS/Mach climb at weight w_i (N) and rating (0 < rating <= 1) from CAS cas_i
+  !> at h_i to Mach mach_f at h_f, on the schedule cas_c (m/s CAS), mach_c. res: fuel (kg), time
+  !> (s), range (m), transition altitude (m), final mass (kg).
+  subroutine procedure_climb(engine, ac, w_i, h_i, cas_i, h_f, mach_f, rating, cas_c, mach_c, prof, np, res, &
+      status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: climb_procedure
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w_i, h_i, cas_i, h_f, mach_f, rating, cas_c, mach_c
+    real(dp), intent(inout) :: prof(:, :), res(:)
+    integer, intent(out) :: np, status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: v_i, v_f
+    np = 0
+    call procedure_check(engine, ac, w_i, [h_i, h_f], prof, res, status, message)
+    if (status == FP_OK) call end_speeds(.false., h_i, cas_i, h_f, mach_f, v_i, v_f, status, message)
+    if (status == FP_OK) call check_rating(rating, status, message)
+    if (status /= FP_OK) return
+    if (.not. (cas_c > 0.0_dp .and. mach_c > 0.0_dp .and. mach_c < 1.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'cas_c, mach_c: must be positive, mach_c below 1'); return
+    end if
+    call climb_procedure(ac, w_i / G0, h_i, v_i, h_f, v_f, rating, cas_c, mach_c, prof, np, res, status, message)
+  end subroutine procedure_climb
+
+  subroutine check_rating(rating, status, message)
+    real(dp), intent(in) :: rating
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (.not. (rating > 0.0_dp .and. rating <= 1.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'rating: the thrust fraction pi must be in (0, 1]')
+    end if
+  end subroutine check_rating
+
+  !> (7)-(8): the CAS/Mach schedule of least fuel with cas_lo <= CAS_c <= cas_hi (m/s) and
+  !> mach_lo <= M_c <= mach_hi (FIDELITY F-90). res: fuel (kg), CAS_c* (m/s), M_c*, evaluations.
+  subroutine procedure_climb_optimize(engine, ac, w_i, h_i, cas_i, h_f, mach_f, rating, cas_lo, cas_hi, &
+      mach_lo, mach_hi, res, status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: climb_optimize, NCOL
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w_i, h_i, cas_i, h_f, mach_f, rating, cas_lo, cas_hi, mach_lo, mach_hi
+    real(dp), intent(inout) :: res(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: v_i, v_f, dummy(0, NCOL)
+    call procedure_check(engine, ac, w_i, [h_i, h_f], dummy, res, status, message)
+    if (status == FP_OK) call end_speeds(.false., h_i, cas_i, h_f, mach_f, v_i, v_f, status, message)
+    if (status == FP_OK) call check_rating(rating, status, message)
+    if (status /= FP_OK) return
+    if (.not. (mach_hi < 1.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'mach_hi: must be below 1'); return
+    end if
+    call climb_optimize(ac, w_i / G0, h_i, v_i, h_f, v_f, rating, cas_lo, cas_hi, mach_lo, mach_hi, res, &
+      status, message)
+  end subroutine procedure_climb_optimize
+
+  !> The minimum-fuel climb at the rating by the energy state (F-92). res: fuel (kg), time (s),
+  !> range (m), 1 if h*(E) is monotone, its largest backward step (m), h*(E_f) (m), final mass.
+  subroutine procedure_climb_optimum(engine, ac, w_i, h_i, cas_i, h_f, mach_f, rating, prof, np, res, &
+      status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: climb_energy_state
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w_i, h_i, cas_i, h_f, mach_f, rating
+    real(dp), intent(inout) :: prof(:, :), res(:)
+    integer, intent(out) :: np, status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: v_i, v_f
+    np = 0
+    call procedure_check(engine, ac, w_i, [h_i, h_f], prof, res, status, message)
+    if (status == FP_OK) call end_speeds(.false., h_i, cas_i, h_f, mach_f, v_i, v_f, status, message)
+    if (status == FP_OK) call check_rating(rating, status, message)
+    if (status /= FP_OK) return
+    call climb_energy_state(ac, w_i / G0, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
+  end subroutine procedure_climb_optimum
+
+  !> Section 4.3's constant-CAS unpowered descent at weight w (N) from Mach mach_i at h_i to
+  !> CAS cas_f at h_f with CAS cas_d (m/s). res: range (m), time (s).
+  subroutine procedure_descent(engine, ac, w, h_i, mach_i, h_f, cas_f, cas_d, prof, np, res, status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: descent_procedure
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w, h_i, mach_i, h_f, cas_f, cas_d
+    real(dp), intent(inout) :: prof(:, :), res(:)
+    integer, intent(out) :: np, status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: v_i, v_f
+    np = 0
+    call procedure_check(engine, ac, w, [h_i, h_f], prof, res, status, message)
+    if (status == FP_OK) call end_speeds(.true., h_i, mach_i, h_f, cas_f, v_i, v_f, status, message)
+    if (status /= FP_OK) return
+    call descent_procedure(ac, w / G0, h_i, v_i, h_f, v_f, cas_d, prof, np, res, status, message)
+  end subroutine procedure_descent
+
+  !> (9)-(10): the descent CAS in [cas_lo, cas_hi] (m/s) of greatest range. res: range (m),
+  !> CAS_d* (m/s), time (s).
+  subroutine procedure_descent_optimize(engine, ac, w, h_i, mach_i, h_f, cas_f, cas_lo, cas_hi, res, &
+      status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: descent_optimize, NCOL
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w, h_i, mach_i, h_f, cas_f, cas_lo, cas_hi
+    real(dp), intent(inout) :: res(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: v_i, v_f, dummy(0, NCOL)
+    call procedure_check(engine, ac, w, [h_i, h_f], dummy, res, status, message)
+    if (status == FP_OK) call end_speeds(.true., h_i, mach_i, h_f, cas_f, v_i, v_f, status, message)
+    if (status /= FP_OK) return
+    call descent_optimize(ac, w / G0, h_i, v_i, h_f, v_f, cas_lo, cas_hi, res, status, message)
+  end subroutine procedure_descent_optimize
+
+  !> The maximum-range unpowered descent by the energy state (F-93). res: 0, time (s), range
+  !> (m), 1 if h*(E) is monotone, its largest backward step (m), h*(E_f) (m), mass (kg).
+  subroutine procedure_descent_optimum(engine, ac, w, h_i, mach_i, h_f, cas_f, prof, np, res, status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: descent_energy_state
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w, h_i, mach_i, h_f, cas_f
+    real(dp), intent(inout) :: prof(:, :), res(:)
+    integer, intent(out) :: np, status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: v_i, v_f
+    np = 0
+    call procedure_check(engine, ac, w, [h_i, h_f], prof, res, status, message)
+    if (status == FP_OK) call end_speeds(.true., h_i, mach_i, h_f, cas_f, v_i, v_f, status, message)
+    if (status /= FP_OK) return
+    call descent_energy_state(ac, w / G0, h_i, v_i, h_f, v_f, prof, np, res, status, message)
+  end subroutine procedure_descent_optimum
+
+  !> Section 4.2's constant-Mach cruise at altitude h (m) from TAS v_i to v_f (m/s) over x_f (m)
+  !> arriving at t_f (s), speed changes at pi_max / pi_min (F-91). res: fuel (kg), time (s),
+  !> distance (m), V_cr (m/s), M_cr, x_2 (m), final mass (kg).
+  subroutine procedure_cruise(engine, ac, w_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, &
+      status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: cruise_procedure
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min
+    real(dp), intent(inout) :: prof(:, :), res(:)
+    integer, intent(out) :: np, status
+    character(len=MSG_LEN), intent(out) :: message
+    np = 0
+    call procedure_check(engine, ac, w_i, [h], prof, res, status, message)
+    if (status /= FP_OK) return
+    call cruise_procedure(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+  end subroutine procedure_cruise
+
+  !> The minimum-fuel cruise with the same ends and time: bang-singular-bang (F-94). res: fuel
+  !> (kg), time (s), distance (m), k (m/s), the arc's first and last speeds (m/s), x_1, x_2 (m),
+  !> the lowest and highest rating on the arc.
+  subroutine procedure_cruise_optimum(engine, ac, w_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, &
+      status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: cruise_optimum
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min
+    real(dp), intent(inout) :: prof(:, :), res(:)
+    integer, intent(out) :: np, status
+    character(len=MSG_LEN), intent(out) :: message
+    np = 0
+    call procedure_check(engine, ac, w_i, [h], prof, res, status, message)
+    if (status /= FP_OK) return
+    call cruise_optimum(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+  end subroutine procedure_cruise_optimum
 end module fuelplan_api
