@@ -109,6 +109,7 @@ py.install_sources(
   'python/fuelplan/winds.py',
   'python/fuelplan/performance.py',
   'python/fuelplan/turbojet_fit.py',
+  'python/fuelplan/procedures.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

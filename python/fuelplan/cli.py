@@ -221,6 +221,35 @@ def _cmd_fit_turbojet(args) -> int:
     return cli(args)
 
 
+def _cmd_procedures(args) -> int:
+    """`fuelplan procedures climb|cruise|descent`: Franco et al.'s procedures against the optimum."""
+    from . import export, procedures, report
+
+    plot = _plot_file(args)
+    kind = args.kind
+    if kind == "climb":
+        weights = args.weight_kn or procedures.CLIMB_WEIGHTS_KN
+        cases = [procedures.climb(w, aircraft=args.aircraft, rating=args.rating, cas_max_kt=args.cas_max_kt)
+                 for w in weights]
+    elif kind == "cruise":
+        weights = args.weight_kn or procedures.CRUISE_WEIGHTS_KN
+        times = args.arrival_time_h or procedures.CRUISE_TIMES_H
+        cases = [procedures.cruise(w, t, aircraft=args.aircraft) for w in weights for t in times]
+    else:
+        weights = args.weight_kn or procedures.DESCENT_WEIGHTS_KN
+        cases = [procedures.descent(w, aircraft=args.aircraft) for w in weights]
+    if args.json:
+        print(json.dumps(export.procedures_json(kind, cases), indent=1))
+    else:
+        print(report.procedures_report(kind, cases), end="")
+    if plot:
+        from .plots import plot_procedures
+
+        sys.stdout.flush()
+        plot_procedures(kind, cases, plot)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuelplan",
@@ -313,6 +342,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--alt-max", type=float, metavar="FT", help="highest altitude of the grid, ft (default 40000; "
                    "grid from 10000 in steps of 2000)")
     p.set_defaults(func=_cmd_fit_turbojet)
+
+    p = sub.add_parser("procedures", help="standard climb, cruise and descent procedures against the optimum "
+                       "(Franco et al.)",
+                       description="The optimized CAS/Mach climb, the constant-Mach cruise with a fixed arrival "
+                       "time and the optimized constant-CAS descent of Franco, Valenzuela and Rivas (Section 4), "
+                       "each beside the optimum for the same ends (energy-state climb and descent, the cruise's "
+                       "singular arc), for the B767-300ER model; the paper's cases by default. Fuel kg, time s, "
+                       "range m, CAS kt.")
+    p.add_argument("kind", choices=["climb", "cruise", "descent"])
+    p.add_argument("--weight-kn", type=float, nargs="+", metavar="W", help="initial weights, kN (default: the "
+                   "paper's, climb 1650-1750, cruise 1500-1700, descent 1100-1300)")
+    p.add_argument("--arrival-time-h", type=float, nargs="+", metavar="T", help="cruise arrival times, h "
+                   "(default 9.17 9.33 9.5 9.67 9.83 10)")
+    p.add_argument("--rating", type=float, default=1.0, metavar="PI", help="climb thrust rating pi = T/T_M "
+                   "(default 1.0; not in the paper, docs/fidelity.md F-90)")
+    p.add_argument("--cas-max-kt", type=float, default=400.0, metavar="KT", help="upper bound of the climb CAS "
+                   "CAS_c, kt (default 400; the paper's box (8) is the descent's, F-90)")
+    p.add_argument("--aircraft", default="b767_300er", help="a polar-jet aircraft (default b767_300er)")
+    p.add_argument("--json", action="store_true", help="print a JSON list, one object per case")
+    p.add_argument("--plot", metavar="FILE", help="draw the analogues of the paper's figures (.png or .svg; "
+                   "needs fuelplan[plot])")
+    p.set_defaults(func=_cmd_procedures)
 
     from .section7 import HANDBOOK_TABLE
 

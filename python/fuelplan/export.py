@@ -11,7 +11,7 @@ from .flight import Plan
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 
 __all__ = ["plan_json", "plan_csv", "restricted_json", "restricted_csv", "method_comparison_json",
-           "ridge_toml"]
+           "ridge_toml", "procedures_json"]
 
 COLUMNS = ["node", "distance_nmi", "altitude_node", "velocity_node", "density_altitude_ft",
            "pressure_altitude_ft", "tas_kt", "weight_lb", "iop", "iflag", "segment_burn_lb",
@@ -129,3 +129,24 @@ def ridge_toml(fit: RidgeFit, source: str = "") -> str:
     for name, value in fit.constants.items():
         lines.append(f"{name} = {value:.8g}")
     return "\n".join(lines) + "\n"
+
+
+# ---- issue 12: the standard procedures (procedures.py) -----------------------------------------
+
+def procedures_json(kind: str, cases: list) -> list[dict]:
+    """`fuelplan procedures KIND --json`: one object per case, SI units and kg as the keys say."""
+    out = []
+    for c in cases:
+        if kind == "climb":
+            out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "mach": round(c.mach, 5),
+                        "fuel_kg": round(c.fuel_kg, 3), "time_s": round(c.time_s, 3), "range_m": round(c.range_m, 1),
+                        "optimal_fuel_kg": round(c.optimal_fuel_kg, 3), "optimal_time_s": round(c.optimal_time_s, 3),
+                        "optimal_range_m": round(c.optimal_range_m, 1), "rating": c.rating})
+        elif kind == "cruise":
+            out.append({"weight_kn": c.weight_kn, "arrival_time_h": c.arrival_time_h, "mach": round(c.mach, 5),
+                        "fuel_kg": round(c.fuel_kg, 3), "optimal_fuel_kg": round(c.optimal_fuel_kg, 3)})
+        else:
+            out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "range_m": round(c.range_m, 1),
+                        "time_s": round(c.time_s, 3), "optimal_range_m": round(c.optimal_range_m, 1),
+                        "optimal_time_s": round(c.optimal_time_s, 3)})
+    return out

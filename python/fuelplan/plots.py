@@ -18,7 +18,7 @@ from .errors import FlightInputError
 from .flight import Plan
 from .section7 import MethodComparison, read_handbook
 
-__all__ = ["plot_plan", "fuel_map", "plot_profiles"]
+__all__ = ["plot_plan", "fuel_map", "plot_profiles", "plot_procedures"]
 
 
 def _pyplot():
@@ -122,4 +122,89 @@ def plot_profiles(cmp: MethodComparison, path: str | Path, profile: str | Path |
     ax1.legend(fontsize=8, loc="best")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ---- issue 12: the standard procedures (procedures.py), analogues of Franco et al. Figs. 3-10 ----
+
+def plot_procedures(kind: str, cases: list, path) -> None:
+    """Climb: Fig. 1-2 (V(h), gamma(h), h(x)) and Fig. 3-4 (fuel, time, range against W_i).
+    Cruise: Fig. 5-6 (V(x) and the rating pi(x)) and Fig. 7 (fuel against t_f for each W_i).
+    Descent: Fig. 8-9 (V(x), gamma(h), h(x)) and Fig. 10 (range, time against W). Solid lines
+    the optimum, dashed the procedure, as in the paper."""
+    path = Path(path)
+    _check_suffix(path)
+    plt = _pyplot()
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8))
+    ax = axes.ravel()
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for i, c in enumerate(cases):
+        col = colors[i % len(colors)]
+        o, p = c.optimum, c.procedure
+        if kind == "cruise":
+            lab = f"{c.weight_kn:.0f} kN, {c.arrival_time_h:g} h"
+            ax[0].plot(o.x / 1000, o.v, color=col, label=lab)
+            ax[0].plot(p.x / 1000, p.v, "--", color=col)
+            ax[1].plot(o.x / 1000, o.rating, color=col)
+            ax[1].plot(p.x / 1000, p.rating, "--", color=col)
+            ax[2].plot(o.x / 1000, o.mach, color=col)
+            ax[2].plot(p.x / 1000, p.mach, "--", color=col)
+        else:
+            lab = f"{c.weight_kn:.0f} kN"
+            if kind == "climb":
+                ax[0].plot(o.v, o.h, color=col, label=lab)
+                ax[0].plot(p.v, p.h, "--", color=col)
+            else:
+                ax[0].plot(o.x / 1000, o.v, color=col, label=lab)
+                ax[0].plot(p.x / 1000, p.v, "--", color=col)
+            ax[1].plot(np.degrees(o.gamma), o.h, color=col)
+            ax[1].plot(np.degrees(p.gamma), p.h, "--", color=col)
+            ax[2].plot(o.x / 1000, o.h, color=col)
+            ax[2].plot(p.x / 1000, p.h, "--", color=col)
+    if kind == "cruise":
+        ax[0].set(xlabel="x (km)", ylabel="V (m/s TAS)", title="Fig. 5a/6a analogue: speed")
+        ax[1].set(xlabel="x (km)", ylabel="pi = T / T_M", title="Fig. 5b/6b analogue: control")
+        ax[2].set(xlabel="x (km)", ylabel="Mach", title="Mach number")
+        weights = sorted({c.weight_kn for c in cases})
+        for w in weights:
+            sel = sorted((c for c in cases if c.weight_kn == w), key=lambda c: c.arrival_time_h)
+            t = [c.arrival_time_h for c in sel]
+            ln, = ax[3].plot(t, [c.optimal_fuel_kg for c in sel], label=f"{w:.0f} kN")
+            ax[3].plot(t, [c.fuel_kg for c in sel], "--", color=ln.get_color())
+            ax[4].plot(t, [c.fuel_kg - c.optimal_fuel_kg for c in sel], "o-", color=ln.get_color())
+        ax[3].set(xlabel="t_f (h)", ylabel="fuel (kg)", title="Fig. 7 analogue")
+        ax[4].set(xlabel="t_f (h)", ylabel="procedure - optimum (kg)", title="fuel difference")
+        ax[3].legend(fontsize=7)
+    else:
+        w = [c.weight_kn for c in cases]
+        if kind == "climb":
+            ax[0].set(xlabel="V (m/s TAS)", ylabel="h (m)", title="Fig. 1 analogue: V(h)")
+            ax[3].plot(w, [c.optimal_fuel_kg for c in cases], "o-", label="optimum")
+            ax[3].plot(w, [c.fuel_kg for c in cases], "s--", label="CAS/Mach")
+            ax[3].set(xlabel="W_i (kN)", ylabel="fuel (kg)", title="Fig. 3 analogue")
+            ax[4].plot(w, [c.optimal_time_s for c in cases], "o-")
+            ax[4].plot(w, [c.time_s for c in cases], "s--")
+            ax[4].set(xlabel="W_i (kN)", ylabel="time (s)", title="Fig. 4a analogue")
+            ax[5].plot(w, np.array([c.optimal_range_m for c in cases]) / 1000, "o-")
+            ax[5].plot(w, np.array([c.range_m for c in cases]) / 1000, "s--")
+            ax[5].set(xlabel="W_i (kN)", ylabel="range (km)", title="Fig. 4b analogue")
+        else:
+            ax[0].set(xlabel="x (km)", ylabel="V (m/s TAS)", title="Fig. 8 analogue: V(x)")
+            ax[3].plot(w, np.array([c.optimal_range_m for c in cases]) / 1000, "o-", label="optimum")
+            ax[3].plot(w, np.array([c.range_m for c in cases]) / 1000, "s--", label="constant CAS")
+            ax[3].set(xlabel="W (kN)", ylabel="range (km)", title="Fig. 10a analogue")
+            ax[4].plot(w, [c.optimal_time_s for c in cases], "o-")
+            ax[4].plot(w, [c.time_s for c in cases], "s--")
+            ax[4].set(xlabel="W (kN)", ylabel="time (s)", title="Fig. 10b analogue")
+            ax[5].plot(w, [c.cas_kt for c in cases], "s--")
+            ax[5].set(xlabel="W (kN)", ylabel="CAS_d* (kt)", title="optimized CAS")
+        ax[1].set(xlabel="gamma (deg)", ylabel="h (m)", title="Fig. 2a/9a analogue: gamma(h)")
+        ax[2].set(xlabel="x (km)", ylabel="h (m)", title="Fig. 2b/9b analogue: h(x)")
+        ax[3].legend(fontsize=8)
+    ax[0].legend(fontsize=7)
+    if kind == "cruise":
+        ax[5].axis("off")
+    fig.suptitle("Solid: optimum; dashed: standard procedure (Franco, Valenzuela and Rivas, B767-300ER)")
+    fig.tight_layout()
+    fig.savefig(path)
     plt.close(fig)

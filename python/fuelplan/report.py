@@ -16,7 +16,7 @@ from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 from .winds import Bulletin
 
 __all__ = ["waypoint_echo", "node_lists", "results", "path_fuel_burn", "updated_path", "full_report",
-           "restricted_report", "method_comparison_report", "ridge_fit_report", "winds_report"]
+           "restricted_report", "method_comparison_report", "ridge_fit_report", "winds_report", "procedures_report"]
 
 
 def waypoint_echo(flight: Flight) -> list[str]:
@@ -208,3 +208,37 @@ def winds_report(bulletin: Bulletin, station: str | None = None) -> str:
     if any(lv.speed_at_least for st in b.stations.values() for lv in st.levels):
         head.append("199+ = 199 kt or more (the bulletin's 7799-style group)")
     return "\n".join(head) + "\n"
+
+
+# ---- issue 12: the standard procedures (procedures.py) -----------------------------------------
+
+def procedures_report(kind: str, cases: list) -> str:
+    """The table of `fuelplan procedures KIND`: each case's procedure beside the optimum."""
+    if kind == "climb":
+        lines = ["OPTIMIZED CAS/MACH CLIMB AGAINST THE ENERGY-STATE MINIMUM-FUEL CLIMB (Franco et al. 4.1)",
+                 "  CAS 250 kt at 10,000 ft to M 0.80 at 33,000 ft, ISA, rating pi "
+                 f"{cases[0].rating:g}" if cases else "",
+                 "  W_i kN  CAS_c* kt   M_c*  FUEL kg  TIME s  RANGE m | OPT FUEL kg  TIME s  RANGE m |"
+                 "  dFUEL kg  dTIME s  dRANGE m"]
+        for c in cases:
+            lines.append(f"  {c.weight_kn:6.0f} {c.cas_kt:10.2f} {c.mach:6.4f} {c.fuel_kg:8.2f} {c.time_s:7.1f}"
+                         f" {c.range_m:8.0f} | {c.optimal_fuel_kg:11.2f} {c.optimal_time_s:7.1f}"
+                         f" {c.optimal_range_m:8.0f} | {c.fuel_kg - c.optimal_fuel_kg:9.2f}"
+                         f" {c.time_s - c.optimal_time_s:8.2f} {c.range_m - c.optimal_range_m:9.1f}")
+    elif kind == "cruise":
+        lines = ["CONSTANT-MACH CRUISE AGAINST THE MINIMUM-FUEL CRUISE, FIXED ARRIVAL TIME (Franco et al. 4.2)",
+                 "  8,000 km at 10,000 m, 240 m/s to 180 m/s, ISA",
+                 "  W_i kN  t_f h    M_cr  V_cr m/s   FUEL kg | OPT FUEL kg  k m/s | dFUEL kg"]
+        for c in cases:
+            lines.append(f"  {c.weight_kn:6.0f} {c.arrival_time_h:6.2f} {c.mach:7.4f} {c.cruise_speed_mps:9.3f}"
+                         f" {c.fuel_kg:9.2f} | {c.optimal_fuel_kg:11.2f} {c.optimal_k_mps:6.1f} |"
+                         f" {c.fuel_kg - c.optimal_fuel_kg:8.2f}")
+    else:
+        lines = ["OPTIMIZED CONSTANT-CAS DESCENT AGAINST THE ENERGY-STATE MAXIMUM-RANGE DESCENT (Franco et al. 4.3)",
+                 "  M 0.80 at 33,000 ft to 210 kt CAS at 9,000 ft, zero thrust, ISA",
+                 "  W kN  CAS_d* kt   RANGE m   TIME s | OPT RANGE m   TIME s | dRANGE m  dTIME s"]
+        for c in cases:
+            lines.append(f"  {c.weight_kn:4.0f} {c.cas_kt:10.2f} {c.range_m:9.1f} {c.time_s:8.2f} |"
+                         f" {c.optimal_range_m:11.1f} {c.optimal_time_s:8.2f} |"
+                         f" {c.range_m - c.optimal_range_m:8.1f} {c.time_s - c.optimal_time_s:8.2f}")
+    return "\n".join(lines) + "\n"
