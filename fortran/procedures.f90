@@ -13,7 +13,8 @@
 !>   climb (min fuel, fixed rating): the energy-state solution, h*(E) = argmin over h of
 !>     c T m g / ((T - D) V) at each E (the singular arc of the paper's problem: lambda_h = 0 and
 !>     H = 0 give exactly this stationarity), integrated in E (FIDELITY F-92);
-!>   descent (max range, T = 0): dE/dt = -D V/(m g), x = integral (W/D) dE, h*(E) = argmax W/D;
+!>   descent (max range, T = 0): dE/dt = -D V/(m g), x = integral (W/D) dE, h*(E) = argmax W/D
+!>     (FIDELITY F-93);
 !>   cruise (min fuel, constant altitude, fixed time): the singular arc of eqs. (1) with
 !>     gamma = 0 and pi the control, bang-singular-bang (FIDELITY F-94).
 !> No routine stops the process: status and message (fortran/status.f90).
