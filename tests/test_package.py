@@ -106,7 +106,7 @@ def test_no_two_public_classes_share_a_name():
 
     seen = {}
     for mod in ("flight", "flightfile", "aircraft", "errors", "replay", "section7", "report",
-                "export", "plots", "tables", "apple2", "winds"):
+                "export", "plots", "tables", "apple2", "winds", "logbook", "review", "adapt"):
         module = importlib.import_module(f"fuelplan.{mod}")
         for name in getattr(module, "__all__", ()):
             obj = getattr(module, name)
@@ -199,7 +199,7 @@ def test_to_dataframe_without_pandas_names_the_extra(sample_plan, monkeypatch):
 # ---- the layers of docs/architecture.md -----------------------------------------------------
 
 LAYERS = ["errors", "_data", "_extras", "aircraft", "fuel", "flight", "flightfile", "winds", "section7",
-          "tables", "report", "export", "plots", "apple2", "replay", "cli"]
+          "tables", "logbook", "review", "adapt", "report", "export", "plots", "apple2", "replay", "cli"]
 
 
 def test_modules_import_only_lower_layers():

@@ -1,5 +1,5 @@
 """The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``,
-``compare-methods``, ``fit-ridge``, ``winds``.
+``compare-methods``, ``fit-ridge``, ``winds``, ``log``, ``review``, ``adapt``.
 
 Every command is a ``_cmd_*`` function here and a parser in :func:`build_parser`; it calls the
 model (flight.py, section7.py, ...), then prints through report.py (text) or export.py
@@ -84,15 +84,24 @@ def _cmd_plan(args) -> int:
     flight = file.flight
     if args.mode:
         flight = dataclasses.replace(flight, mode=args.mode)
+    flight, tail = _tail_flight(args, flight)  # issue 13: the tail's fuel-flow correction
     if args.method == "restricted-move":  # Section 7 (python/fuelplan/section7.py)
-        return _plan_restricted_move(args, flight, plot)
+        status = _plan_restricted_move(args, flight, plot)
+        if tail:
+            print(f"fuelplan: {tail.note}", file=sys.stderr)
+        return status
     result = plan(flight, updates=file.updates, departure_weight=file.departure_weight)
     if args.json:
-        print(json.dumps(export.plan_json(result), indent=1))
+        doc = export.plan_json(result)
+        if tail:
+            doc["tail_correction"] = tail.as_json()
+        print(json.dumps(doc, indent=1))
     elif args.csv:
         print(export.plan_csv(result), end="")
     else:
         print(report.full_report(result), end="")
+    if tail and not args.json:
+        print(f"fuelplan: {tail.note}", file=sys.stderr if args.csv else sys.stdout)
     if plot:
         from .plots import plot_plan
 
@@ -181,6 +190,165 @@ def _cmd_winds(args) -> int:
         print(winds_report(b, args.station), end="")
     return 0
 
+# ---- issue 13: the flight log, the post-flight review (Table C-4), adaptive constants ----------
+
+def _tail_flight(args, flight):
+    """With ``--tail``: the flight with the tail's correction, and what was applied."""
+    if not getattr(args, "tail", None):
+        return flight, None
+    from .adapt import tail_correction
+    from .logbook import connect
+
+    conn = connect(args.db)
+    try:
+        return tail_correction(conn, args.tail, flight)
+    finally:
+        conn.close()
+
+
+def _cmd_log(args) -> int:
+    from . import export, logbook
+    from .flight import plan
+    from .flightfile import load_flight_file
+
+    conn = logbook.connect(args.db)
+    try:
+        if args.log_command == "add":
+            from .aircraft import tomllib
+
+            file = load_flight_file(args.flight)
+            planned, tail = _tail_flight(args, file.flight)
+            result = plan(planned, updates=file.updates, departure_weight=file.departure_weight)
+            text = Path(args.flight).read_text()
+            key = str(tomllib.loads(text).get("aircraft", ""))
+            fid = logbook.add_flight(
+                conn, args.tail, planned, export.plan_json(result), flight_toml=text, source=str(args.flight),
+                base_aircraft=file.flight.aircraft, fuel_factor=tail.fuel_factor_applied,
+                type_toml=logbook.aircraft_file_text(Path(args.flight), key), type_name=key)
+            out = {"flight_id": fid, "tail": tail.tail, "planned_fuel_lb": float(result.segment_burn.sum()),
+                   "planned_time_min": float(result.segment_time.sum()) / 60.0,
+                   "fuel_factor": tail.fuel_factor_applied, "note": tail.note}
+            if args.json:
+                print(json.dumps(out, indent=1))
+            else:
+                print(f"flight {fid} logged for tail {out['tail']}: planned fuel {out['planned_fuel_lb']:.1f} lb, "
+                      f"time {out['planned_time_min']:.1f} min\n  {tail.note}")
+        elif args.log_command == "actual":
+            route = logbook.get_flight(conn, args.flight_id)["inputs"]["waypoints"][-1]["distance"]
+            actuals = logbook.read_actuals(args.csv, route_nmi=route)
+            n = logbook.add_actuals(conn, args.flight_id, actuals, source=str(args.csv))
+            print(f"flight {args.flight_id}: {n} actual points stored")
+        else:
+            rows = logbook.list_flights(conn)
+            if args.json:
+                print(json.dumps(rows, indent=1))
+            else:
+                print(" id  tail      title                      plan lb  plan min  points  factor  logged (UTC)")
+                for r in rows:
+                    print(f"{r['flight_id']:3d}  {r['tail']:8s}  {r['title'][:25]:25s}  {r['planned_fuel_lb']:7.1f}  "
+                          f"{r['planned_time_min']:8.1f}  {r['actual_points']:6d}  {r['fuel_factor']:6.4f}  "
+                          f"{r['created_utc']}")
+    finally:
+        conn.close()
+    return 0
+
+
+def _cmd_review(args) -> int:
+    from . import export, report
+    from .logbook import connect
+    from .review import review
+
+    plot = _plot_file(args)
+    conn = connect(args.db)
+    try:
+        r = review(conn, args.flight_id)
+    finally:
+        conn.close()
+    if args.json:
+        print(json.dumps(export.review_json(r), indent=1))
+    else:
+        print(report.review_report(r), end="")
+    if plot:
+        from .plots import plot_review
+
+        sys.stdout.flush()
+        plot_review(r, plot)
+    return 0
+
+
+def _cmd_adapt(args) -> int:
+    import math
+
+    from .adapt import MIN_LEGS, adapt_tail
+    from .logbook import connect, corrections
+
+    conn = connect(args.db)
+    try:
+        corr, used = adapt_tail(conn, args.tail)
+        history = corrections(conn, args.tail)
+    finally:
+        conn.close()
+    fit = math.isfinite(corr.fuel_factor)
+    out = {"tail": args.tail.strip().upper(), "fuel_factor": corr.fuel_factor if fit else None,
+           "std_error": corr.std_error if fit else None, "n_legs": corr.n_legs, "flights": used,
+           "min_legs": MIN_LEGS, "applied_to_plans": corr.applicable, "history": history}
+    if args.json:
+        print(json.dumps(out, indent=1))
+    elif not fit:
+        print(f"tail {out['tail']}: {corr.n_legs} legs logged with actuals; a fit needs 2 at least")
+    else:
+        print(f"tail {out['tail']}: fuel-flow factor {corr.fuel_factor:.4f} +/- {corr.std_error:.4f} "
+              f"(standard error) from {corr.n_legs} legs of {len(used)} flights; "
+              + ("plans with --tail apply it" if corr.applicable else
+                 f"not applied to plans below {MIN_LEGS} legs"))
+    return 0
+
+
+_DB_HELP = "the flight log, a SQLite file (default: $FUELPLAN_DB, else the user data directory)"
+
+
+def _add_logbook_parsers(sub) -> None:
+    p = sub.add_parser("log", help="the flight log: add a planned flight, its actuals, list the flights",
+                       description="Keep flights, their plans and their actuals in a SQLite flight log "
+                       "(docs/logbook.md).")
+    p.add_argument("--db", metavar="PATH", help=_DB_HELP)
+    logsub = p.add_subparsers(dest="log_command", metavar="LOG_COMMAND", required=True)
+    q = logsub.add_parser("add", help="plan a flight file and log it for a tail number; prints its id")
+    q.add_argument("flight", help="the flight file (TOML)")
+    q.add_argument("--tail", required=True, help="the aircraft's tail number (registration)")
+    q.add_argument("--json", action="store_true", help='print {"flight_id": N, ...}')
+    q = logsub.add_parser("actual", help="store the actuals of a logged flight from a CSV file",
+                          description="CSV columns: distance_nmi (from departure), time_min (elapsed), "
+                          "fuel_used_lb (since departure) or fuel_on_board_lb (from a first row at 0 nmi); "
+                          "optional altitude_ft (pressure altitude), temperature_c (deg C), "
+                          "wind_direction_deg (true, from), wind_speed_kt.")
+    q.add_argument("flight_id", type=int, help="the flight's id (fuelplan log list)")
+    q.add_argument("csv", help="the actuals, one row a point from the departure on")
+    q = logsub.add_parser("list", help="list the logged flights")
+    q.add_argument("--json", action="store_true", help="print a JSON list")
+    p.set_defaults(func=_cmd_log)
+
+    p = sub.add_parser("review", help="the post-flight review (Table C-4): plan against actuals, and the re-plan",
+                       description="Planned against actual fuel (lb), time (min) and fuel efficiency (nmi/lb), "
+                       "leg by leg and in total, and the fuel of a re-plan with the observed winds and "
+                       "temperatures (docs/logbook.md).")
+    p.add_argument("--db", metavar="PATH", help=_DB_HELP)
+    p.add_argument("flight_id", type=int, help="the flight's id")
+    p.add_argument("--json", action="store_true", help="print the review as JSON")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw cumulative fuel and each leg's difference to FILE (.png or .svg; needs fuelplan[plot])")
+    p.set_defaults(func=_cmd_review)
+
+    p = sub.add_parser("adapt", help="fit a tail's fuel-flow factor over its logged legs (Section 6)",
+                       description="Least squares of actual = f x planned fuel over the tail's logged legs; "
+                       "the factor, its standard error and the number of legs are stored in the tail's "
+                       "correction history and applied by plans with --tail (docs/logbook.md).")
+    p.add_argument("--db", metavar="PATH", help=_DB_HELP)
+    p.add_argument("--tail", required=True, help="the tail number")
+    p.add_argument("--json", action="store_true",
+                   help="print the fit as JSON (fuel_factor, std_error, n_legs, history)")
+    p.set_defaults(func=_cmd_adapt)
+
 
 def _plane(text: str) -> tuple[int, int]:
     """--plane NKxNP (or N for N x N): the restricted-move plane of Section 7, in nodes."""
@@ -240,6 +408,8 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument("--csv", action="store_true", help="print the path and segments as CSV")
     p.add_argument("--plot", metavar="FILE",
                    help="also draw the profile, speed and fuel map to FILE (.png or .svg; needs fuelplan[plot])")
+    p.add_argument("--tail", help="plan with this tail's fuel-flow correction from the flight log (fuelplan adapt)")
+    p.add_argument("--db", metavar="PATH", help=_DB_HELP)
     p.set_defaults(func=_cmd_plan)
 
     p = sub.add_parser("tables", help="reproduce the fuel-model accuracy checks, Tables B-2 and B-4",
@@ -290,6 +460,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="print a JSON list of {station, altitude_ft, direction_deg (true), "
                    "speed_kt, temperature_c (C, null where none)}")
     p.set_defaults(func=_cmd_winds)
+    _add_logbook_parsers(sub)
     return parser
 
 

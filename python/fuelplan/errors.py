@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 __all__ = ["FuelplanError", "FlightInputError", "AircraftError", "InfeasibleFlightError",
-           "MissingExtraError", "check_status"]
+           "MissingExtraError", "LogbookError", "check_status"]
 
 
 class FuelplanError(Exception):
@@ -20,6 +20,11 @@ class AircraftError(FlightInputError):
 
 class InfeasibleFlightError(FuelplanError):
     """No path through the node matrix satisfies the constraints of Section 4.3."""
+
+
+class LogbookError(FlightInputError):
+    """The flight log cannot be used, or a record is not in it; the message names ``db``,
+    ``tail`` or ``flight_id``."""
 
 
 class MissingExtraError(FuelplanError, ImportError):

@@ -8,10 +8,11 @@ import csv
 import io
 
 from .flight import Plan
+from .review import Review, nmi_per_lb
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 
 __all__ = ["plan_json", "plan_csv", "restricted_json", "restricted_csv", "method_comparison_json",
-           "ridge_toml"]
+           "ridge_toml", "review_json"]
 
 COLUMNS = ["node", "distance_nmi", "altitude_node", "velocity_node", "density_altitude_ft",
            "pressure_altitude_ft", "tas_kt", "weight_lb", "iop", "iflag", "segment_burn_lb",
@@ -129,3 +130,27 @@ def ridge_toml(fit: RidgeFit, source: str = "") -> str:
     for name, value in fit.constants.items():
         lines.append(f"{name} = {value:.8g}")
     return "\n".join(lines) + "\n"
+
+
+def review_json(r: Review) -> dict:
+    """The JSON of ``fuelplan review --json`` (docs/logbook.md): fuel lb, time min, nmi/lb."""
+    def leg(x):
+        d = x.d2 - x.d1
+        return {"d1_nmi": x.d1, "d2_nmi": x.d2, "planned_fuel_lb": x.planned_fuel_lb,
+                "actual_fuel_lb": x.actual_fuel_lb, "replanned_fuel_lb": x.replanned_fuel_lb,
+                "planned_time_min": x.planned_time_min, "actual_time_min": x.actual_time_min,
+                "planned_nmi_per_lb": nmi_per_lb(d, x.planned_fuel_lb),
+                "actual_nmi_per_lb": nmi_per_lb(d, x.actual_fuel_lb)}
+
+    return {
+        "flight_id": r.flight_id, "tail": r.tail, "title": r.title, "distance_nmi": r.distance_nmi,
+        "planned_fuel_lb": r.planned_fuel_lb, "actual_fuel_lb": r.actual_fuel_lb,
+        "replanned_fuel_lb": r.replanned_fuel_lb,
+        "planned_time_min": r.planned_time_min, "actual_time_min": r.actual_time_min,
+        "planned_nmi_per_lb": nmi_per_lb(r.distance_nmi, r.planned_fuel_lb),
+        "actual_nmi_per_lb": nmi_per_lb(r.distance_nmi, r.actual_fuel_lb),
+        "replanned_nmi_per_lb": nmi_per_lb(r.distance_nmi, r.replanned_fuel_lb),
+        "conditions_fuel_lb": r.conditions_fuel_lb, "flying_fuel_lb": r.flying_fuel_lb,
+        "observations": r.observations, "replan_error": r.replan_error, "fuel_factor": r.fuel_factor,
+        "legs": [leg(x) for x in r.legs],
+    }

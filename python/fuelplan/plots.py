@@ -16,9 +16,10 @@ import numpy as np
 from ._extras import require
 from .errors import FlightInputError
 from .flight import Plan
+from .review import Review
 from .section7 import MethodComparison, read_handbook
 
-__all__ = ["plot_plan", "fuel_map", "plot_profiles"]
+__all__ = ["plot_plan", "fuel_map", "plot_profiles", "plot_review"]
 
 
 def _pyplot():
@@ -123,3 +124,35 @@ def plot_profiles(cmp: MethodComparison, path: str | Path, profile: str | Path |
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_review(r: Review, path: str | Path) -> Path:
+    """The post-flight review (Table C-4): cumulative fuel (lb) against distance (nmi) for the
+    plan, the re-plan and the actuals; below, each leg's actual less planned fuel (lb)."""
+    path = Path(path)
+    _check_suffix(path)
+    plt = _pyplot()
+    fig, axes = plt.subplots(2, 1, figsize=(8, 7), sharex=True, constrained_layout=True)
+    ax = axes[0]
+    pn = r.plan_nodes
+    ax.plot(pn["distance_nmi"], pn["fuel_lb"], "o-", label="plan")
+    if r.replan_nodes:
+        ax.plot(r.replan_nodes["distance_nmi"], r.replan_nodes["fuel_lb"], "s--",
+                label="re-plan (conditions met)")
+    d = [r.legs[0].d1] + [leg.d2 for leg in r.legs]
+    start = float(np.interp(d[0], pn["distance_nmi"], pn["fuel_lb"]))
+    ax.plot(d, start + np.concatenate([[0.0], np.cumsum([leg.actual_fuel_lb for leg in r.legs])]),
+            "k^-", label="actual")
+    ax.set_ylabel("fuel used (lb)")
+    ax.set_title(f"flight {r.flight_id} ({r.tail}): planned {r.planned_fuel_lb:.1f} lb, "
+                 f"actual {r.actual_fuel_lb:.1f} lb")
+    ax.legend(fontsize=8)
+    ax = axes[1]
+    ax.bar([(leg.d1 + leg.d2) / 2 for leg in r.legs], [leg.actual_fuel_lb - leg.planned_fuel_lb for leg in r.legs],
+           width=[max(leg.d2 - leg.d1, 1e-9) * 0.8 for leg in r.legs], color="C3")
+    ax.axhline(0.0, color="0.5", lw=0.8)
+    ax.set_ylabel("actual - planned fuel per leg (lb)")
+    ax.set_xlabel("distance from departure (nmi)")
+    fig.savefig(path)
+    plt.close(fig)
+    return path

@@ -12,11 +12,13 @@ from __future__ import annotations
 import numpy as np
 
 from .flight import Flight, Plan, UpdatedPath
+from .review import Review, nmi_per_lb
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 from .winds import Bulletin
 
 __all__ = ["waypoint_echo", "node_lists", "results", "path_fuel_burn", "updated_path", "full_report",
-           "restricted_report", "method_comparison_report", "ridge_fit_report", "winds_report"]
+           "restricted_report", "method_comparison_report", "ridge_fit_report", "winds_report",
+           "review_report"]
 
 
 def waypoint_echo(flight: Flight) -> list[str]:
@@ -208,3 +210,38 @@ def winds_report(bulletin: Bulletin, station: str | None = None) -> str:
     if any(lv.speed_at_least for st in b.stations.values() for lv in st.levels):
         head.append("199+ = 199 kt or more (the bulletin's 7799-style group)")
     return "\n".join(head) + "\n"
+
+
+def review_report(r: Review) -> str:
+    """The post-flight review (Table C-4, docs/logbook.md): each leg's planned and actual fuel
+    (lb) and time (min), the totals, fuel efficiency (nmi/lb) and the re-plan."""
+    def cell(x, width):
+        return " " * (width - 1) + "-" if x is None else f"{x:{width}.1f}"
+
+    def eff(fuel):
+        x = nmi_per_lb(r.distance_nmi, fuel)
+        return "-" if x is None else f"{x:.4f}"
+
+    out = [f"POST-FLIGHT REVIEW (CR-3533 Table C-4): flight {r.flight_id}, {r.title}, tail {r.tail}"]
+    if r.fuel_factor != 1.0:
+        out.append(f"  planned with the tail's fuel-flow factor {r.fuel_factor:.4f}")
+    out.append("  leg  from nmi    to nmi  plan lb  actual lb  replan lb  plan min  actual min")
+    for i, leg in enumerate(r.legs, start=1):
+        out.append(f"  {i:3d} {leg.d1:9.1f} {leg.d2:9.1f} {leg.planned_fuel_lb:8.1f} {leg.actual_fuel_lb:10.1f} "
+                   f"{cell(leg.replanned_fuel_lb, 10)} {leg.planned_time_min:9.1f} {leg.actual_time_min:11.1f}")
+    out.append(f"  total {r.distance_nmi:.1f} nmi: fuel planned {r.planned_fuel_lb:.1f} lb, actual "
+               f"{r.actual_fuel_lb:.1f} lb ({r.actual_fuel_lb - r.planned_fuel_lb:+.1f} lb); time planned "
+               f"{r.planned_time_min:.1f} min, actual {r.actual_time_min:.1f} min")
+    out.append(f"  fuel efficiency: planned {eff(r.planned_fuel_lb)} nmi/lb, actual {eff(r.actual_fuel_lb)} nmi/lb")
+    if r.replan_error is not None:
+        out.append(f"  re-plan for the conditions met ({r.observations} observed points): none, {r.replan_error}")
+    elif r.replanned_fuel_lb is None:
+        out.append("  re-plan for the conditions met: none (no actual point carries altitude, "
+                   "temperature and wind)")
+    else:
+        out.append(f"  re-planned for the conditions met ({r.observations} observed points): "
+                   f"{r.replanned_fuel_lb:.1f} lb, {eff(r.replanned_fuel_lb)} nmi/lb;")
+        out.append(f"    of the {r.actual_fuel_lb - r.planned_fuel_lb:+.1f} lb over the plan, the conditions met "
+                   f"(re-plan - plan) {r.conditions_fuel_lb:+.1f} lb, the flying (actual - re-plan) "
+                   f"{r.flying_fuel_lb:+.1f} lb")
+    return "\n".join(out) + "\n"
