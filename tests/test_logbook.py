@@ -253,7 +253,12 @@ def test_two_processes_logging_at_once_both_succeed_and_every_row_is_there(tmp_p
     conn = logbook.connect(db)
     assert conn.execute("SELECT tail, count(*) FROM flights GROUP BY tail ORDER BY tail").fetchall() == \
         [("N1", n), ("N2", n)]
-    ids = [json.loads(chunk + "}")["flight_id"] for o in outs for chunk in o[0].split("}")[:-1]]
+    ids = []
+    for out, _ in outs:  # each process printed its n JSON documents one after another
+        decoder, pos = json.JSONDecoder(), 0
+        while out[pos:].strip():
+            doc, pos = decoder.raw_decode(out, pos + len(out[pos:]) - len(out[pos:].lstrip()))
+            ids.append(doc["flight_id"])
     assert sorted(ids) == list(range(1, 2 * n + 1))
     assert conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
 

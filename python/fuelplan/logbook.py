@@ -28,10 +28,10 @@ from .errors import FlightInputError, LogbookError
 from .flight import Flight, Waypoint, Weather
 
 __all__ = ["SCHEMA_VERSION", "MIGRATIONS", "LogbookError", "default_path", "connect", "transaction",
-           "Actual", "parse_actuals", "read_actuals", "add_flight", "add_actuals", "list_flights",
-           "get_flight", "get_actuals", "get_aircraft", "flight_from_inputs", "flight_inputs",
-           "store_correction", "corrections", "aircraft_file_text", "tail_flights", "tail_number", "check_integrity", "ACTUAL_COLUMNS",
-           "OPTIONAL_COLUMNS", "FUEL_ON_BOARD"]
+           "migrate", "Actual", "parse_actuals", "read_actuals", "add_flight", "add_actuals",
+           "list_flights", "get_flight", "get_actuals", "get_aircraft", "flight_from_inputs",
+           "flight_inputs", "store_correction", "corrections", "aircraft_file_text", "tail_flights",
+           "tail_number", "check_integrity", "ACTUAL_COLUMNS", "OPTIONAL_COLUMNS", "FUEL_ON_BOARD"]
 
 ENV_DB = "FUELPLAN_DB"
 BUSY_TIMEOUT_S = 30.0  #: how long sqlite waits for another writer's lock, each try
