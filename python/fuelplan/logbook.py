@@ -35,7 +35,7 @@ __all__ = ["SCHEMA_VERSION", "MIGRATIONS", "LogbookError", "default_path", "conn
 
 ENV_DB = "FUELPLAN_DB"
 BUSY_TIMEOUT_S = 30.0  #: how long sqlite waits for another writer's lock, each try
-RETRIES = 5            #: further tries of a transaction's BEGIN IMMEDIATE after a timeout
+RETRIES = 20           #: further tries of a statement refused for a lock (see _retried)
 
 
 def default_path() -> Path:
@@ -144,16 +144,22 @@ def _now() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="seconds")
 
 
-def _begin(conn: sqlite3.Connection) -> None:
-    """BEGIN IMMEDIATE, waiting for another writer (busy timeout) and retrying after a timeout."""
+def _retried(conn: sqlite3.Connection, sql: str):
+    """``conn.execute(sql)``, retried while another connection holds a lock. The busy timeout
+    covers most waits; SQLite returns SQLITE_BUSY at once, without the busy handler, in a few
+    (a second connection switching a new file to WAL, or recovering its index), hence the loop."""
     for attempt in range(RETRIES + 1):
         try:
-            conn.execute("BEGIN IMMEDIATE")
-            return
+            return conn.execute(sql)
         except sqlite3.OperationalError as exc:
             if "locked" not in str(exc) and "busy" not in str(exc) or attempt == RETRIES:
                 raise LogbookError(f"db: {exc}") from None
             time.sleep(0.05 * (attempt + 1))
+
+
+def _begin(conn: sqlite3.Connection) -> None:
+    """BEGIN IMMEDIATE, waiting for another writer (busy timeout) and retrying after a timeout."""
+    _retried(conn, "BEGIN IMMEDIATE")
 
 
 class transaction:
@@ -182,7 +188,7 @@ class transaction:
 
 def migrate(conn: sqlite3.Connection, target: int = SCHEMA_VERSION) -> int:
     """Bring the schema to ``target`` in one transaction; returns the version found."""
-    if conn.execute("PRAGMA user_version").fetchone()[0] == target:
+    if _retried(conn, "PRAGMA user_version").fetchone()[0] == target:
         return target
     with transaction(conn):  # read again under the write lock: another process may have migrated
         found = conn.execute("PRAGMA user_version").fetchone()[0]
@@ -207,7 +213,7 @@ def connect(path: str | Path | None = None, *, migrate_to: int | None = SCHEMA_V
         raise LogbookError(f"db: cannot open {path}: {exc}") from None
     try:
         conn.execute("PRAGMA foreign_keys = ON")
-        conn.execute("PRAGMA journal_mode = WAL")
+        _retried(conn, "PRAGMA journal_mode = WAL")
         if migrate_to is not None:
             migrate(conn, migrate_to)
     except sqlite3.DatabaseError as exc:
