@@ -106,6 +106,7 @@ py.install_sources(
   'python/fuelplan/section7.py',
   'python/fuelplan/performance.py',
   'python/fuelplan/turbojet_fit.py',
+  'python/fuelplan/compare_aircraft.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

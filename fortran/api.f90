@@ -26,7 +26,7 @@ module fuelplan_api
     fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, &
     restricted_move_plan, ridge_constants_fit, move_model_check
   ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
-  public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit
+  public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit, path_speeds
 
 contains
 
@@ -547,4 +547,30 @@ contains
     acm = acm_
     lam_sd = lam
   end subroutine turbojet_constants_fit
+
+  !> Mach number and CAS (kt) at path nodes of pressure altitude hp (ft, Section 4.3 step 5)
+  !> and true airspeed v (kt): the node's temperature is step 5's read back, 59 - 0.003566 hp
+  !> (deg F), its density A-14/A-15's, its pressure rho R Theta.
+  subroutine path_speeds(hp, v, mach, cas, status, message)
+    use fp_atmosphere, only: density_a14
+    use fp_jet_model, only: MPS_PER_KT, R_AIR, slug_ft3_to_si, speed_of_sound, cas_from_tas
+    real(dp), intent(in) :: hp(:), v(:)
+    real(dp), intent(inout) :: mach(:), cas(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: temp_f, temp, p
+    integer :: i
+    status = FP_OK
+    message = ''
+    if (any([size(v), size(mach), size(cas)] /= size(hp))) then
+      call set_error(status, message, FP_ERR_SIZE, 'path_speeds: arrays of different sizes'); return
+    end if
+    do i = 1, size(hp)
+      temp_f = 59.0_dp - 0.003566_dp * hp(i)
+      temp = (temp_f + 459.67_dp) / 1.8_dp
+      p = slug_ft3_to_si(density_a14(temp_f, hp(i))) * R_AIR * temp
+      mach(i) = v(i) * MPS_PER_KT / speed_of_sound(temp)
+      cas(i) = cas_from_tas(v(i) * MPS_PER_KT, p, temp) / MPS_PER_KT
+    end do
+  end subroutine path_speeds
 end module fuelplan_api

@@ -72,7 +72,17 @@ def _cmd_plan(args) -> int:
 
         plot_plan(result, args.plot)
     if args.json:
-        print(json.dumps(plan_json(result), indent=1))
+        doc = plan_json(result)
+        if flight.aircraft.engine == "polar_jet" or flight.aircraft["MMO"] > 0 or flight.aircraft["VMO"] > 0:
+            # a jet's plan adds each node's Mach and CAS (kt); the report's aircraft keep the
+            # schema of replay --json
+            from .compare_aircraft import path_speeds
+
+            mach, cas = path_speeds(result.pressure_altitude, result.tas)
+            for k, node in enumerate(doc["path"]):
+                node["mach"] = round(float(mach[k]), 5)
+                node["cas_kt"] = round(float(cas[k]), 4)
+        print(json.dumps(doc, indent=1))
     elif args.csv:
         from .export import plan_csv
 
@@ -94,6 +104,20 @@ def _cmd_performance(args) -> int:
         print(json.dumps(rows_json(rows), indent=1))
     else:
         print(format_table(aircraft, rows), end="")
+    return 0
+
+
+def _cmd_compare_aircraft(args) -> int:
+    from .aircraft import load_aircraft
+    from .compare_aircraft import compare_aircraft, comparison_json, format_comparison
+    from .flightfile import load_flight
+
+    flight = load_flight(args.flight)
+    result = compare_aircraft(flight, load_aircraft(args.aircraft))
+    if args.json:
+        print(json.dumps(comparison_json(result), indent=1))
+    else:
+        print(format_comparison(result), end="")
     return 0
 
 
@@ -165,6 +189,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print a JSON list of rows (altitude_ft, tas_kt, mach, "
                    "cas_kt, weight_lb, fuel_flow_lb_h, specific_range_nmi_per_lb, ...)")
     p.set_defaults(func=_cmd_performance)
+
+    p = sub.add_parser("compare-aircraft", help="one flight planned with two aircraft files, each along both paths",
+                       description="Plan the flight with its aircraft (A) and with another (B), then fly each "
+                       "along the other's optimum path (Section 5's update of every node): the profiles with "
+                       "Mach and CAS, and the fuel (lb) of both models along the same path.")
+    p.add_argument("flight", help="the flight file, e.g. fixtures/flights/b767_1000nmi.toml")
+    p.add_argument("aircraft", help="the other aircraft (shipped name or .toml), e.g. b767_300er_mitre")
+    p.add_argument("--json", action="store_true", help="print both paths and fuels as JSON")
+    p.set_defaults(func=_cmd_compare_aircraft)
 
     p = sub.add_parser("fit-turbojet", help="fit the report's turbojet form to the B767-300ER model",
                        description="Determine the turbojet constants of CR-3533 Appendix A.1 (K1, K2, K7..K14, "

@@ -84,6 +84,9 @@ def full_report(plan: Plan) -> str:
              f"MODE {f.mode}  AIRCRAFT {f.aircraft.name}",
              f"LANDING GROSS WEIGHT={f.landing_weight:.1f}"]
     lines += waypoint_echo(f) + node_lists(plan) + results(plan) + path_fuel_burn(plan)
+    from .compare_aircraft import speeds_section
+
+    lines += speeds_section(plan)
     if plan.updated is not None:
         lines += updated_path(plan, plan.updated)
     lines += ["", f"FUEL-BURN EVALUATIONS {plan.burn_evaluations}"]
