@@ -89,8 +89,8 @@ contains
   end function turbojet_form
 
   !> The polar jet (Franco et al. (15)-(16), fortran/jet_model.f90): B = c max(F_n, 0) T, c in
-  !> lb/(lbf s); the thrust never goes below idle thrust 0 (F-78: the paper's descent is
-  !> unpowered).
+  !> lb/(lbf s); the thrust never goes below idle thrust 0 (FIDELITY F-78: the paper's descent
+  !> is unpowered).
   elemental real(dp) function polar_jet_form(c, t, fn)
     real(dp), intent(in) :: c, t, fn
     polar_jet_form = c * max(fn, 0.0_dp) * t

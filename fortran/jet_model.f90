@@ -15,7 +15,7 @@ module fp_jet_model
   implicit none
   private
 
-  !> Exact unit conversions (international foot, pound, knot; standard gravity).
+  !> Exact unit conversions (international foot, pound, knot; standard gravity; FIDELITY F-70).
   real(dp), parameter, public :: M_PER_FT = 0.3048_dp
   real(dp), parameter, public :: KG_PER_LB = 0.45359237_dp
   real(dp), parameter, public :: G0 = 9.80665_dp                      !< m/s^2
@@ -61,7 +61,7 @@ contains
     speed_of_sound = sqrt(KAPPA * R_AIR * temp)
   end function speed_of_sound
 
-  !> Eq. (12): K(M) = (M - 0.4)^2 / sqrt(1 - M^2), as printed at every M < 1 (F-72).
+  !> Eq. (12): K(M) = (M - 0.4)^2 / sqrt(1 - M^2), as printed at every M < 1 (FIDELITY F-75).
   elemental real(dp) function compressibility_k(mach)
     real(dp), intent(in) :: mach
     compressibility_k = (mach - 0.4_dp)**2 / sqrt(1.0_dp - mach**2)
@@ -95,7 +95,7 @@ contains
     drag = qs * drag_coefficient(ac, cl, mach)
   end subroutine polar_drag
 
-  !> Eq. (13)-(14): the maximum thrust (N) of both engines (F-71, F-72) at pressure ratio delta,
+  !> Eq. (13)-(14): the maximum thrust (N) of both engines (FIDELITY F-71, FIDELITY F-72) at pressure ratio delta,
   !> temperature ratio theta and Mach number mach; W_TO cancels.
   pure real(dp) function max_thrust(ac, delta, theta, mach)
     real(dp), intent(in) :: ac(NAC), delta, theta, mach
@@ -104,7 +104,7 @@ contains
   end function max_thrust
 
   !> Eq. (15)-(16): the specific fuel consumption c (kg/(s N)) at temperature ratio theta and
-  !> Mach number mach; a_SL and L_H cancel (F-73).
+  !> Mach number mach; a_SL and L_H cancel (FIDELITY F-73).
   pure real(dp) function specific_fuel_consumption(ac, theta, mach)
     real(dp), intent(in) :: ac(NAC), theta, mach
     specific_fuel_consumption = ac(IX_C_SL) * sqrt(theta) * (1.0_dp + 1.2_dp * mach)
@@ -147,7 +147,7 @@ contains
     cas = cas_from_tas(v, p, temp)
   end subroutine level_flight
 
-  !> The speed and altitude envelope (F-74): Mach at most MMO, CAS at most VMO (kt) and the
+  !> The speed and altitude envelope (FIDELITY F-74): Mach at most MMO, CAS at most VMO (kt) and the
   !> pressure altitude hp (ft) at most HMAX, each only where the aircraft gives it (> 0).
   pure logical function envelope_ok(ac, mach, cas_kt, hp_ft)
     real(dp), intent(in) :: ac(NAC), mach, cas_kt, hp_ft

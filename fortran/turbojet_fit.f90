@@ -213,7 +213,7 @@ contains
     acm(IX_MTOW) = ac(IX_MTOW)
     acm(IX_OEW) = ac(IX_OEW)
     acm(IX_VMO) = ac(IX_VMO)
-    acm(IX_MMO) = min(ac(IX_MMO), maxval(mgrid))
+    acm(IX_MMO) = min(ac(IX_MMO), maxval(mgrid))   ! FIDELITY F-79: plans stay in the fit's envelope
     acm(IX_HMAX) = ac(IX_HMAX)
     acm(IX_WUNREACH) = ac(IX_WUNREACH)
     acm(IX_VNE) = envelope_tas_max(acm)
