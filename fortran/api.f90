@@ -380,49 +380,30 @@ contains
   ! ---------------------------------------------------------------------------------------
   ! Issue 11: the B767-300ER of Franco et al. (the polar jet, fortran/jet_model.f90), the
   ! level-flight performance table (fortran/performance.f90) and the turbojet form fitted to
-  ! the B767 (fortran/turbojet_fit.f90).
+  ! the B767 (fortran/turbojet_fit.f90). Sizes checked here, values by the modules.
   ! ---------------------------------------------------------------------------------------
 
-  !> Complete an aircraft's derived constants in place before check_aircraft. For the polar
-  !> jet: SW (ft^2) from S_REF (m^2), and VNE (kt TAS), when 0, the envelope's highest TAS
-  !> (MMO at the crossover altitude, F-74); its own constants are checked. Other forms: none.
+  !> fp_jet_model's derive_polar_jet: an aircraft's derived constants, in place, before
+  !> check_aircraft (the polar jet's SW and VNE; nothing for the other forms).
   subroutine aircraft_derive(engine, ac, status, message)
-    use fp_status, only: FP_ERR_AIRCRAFT
-    use fp_aircraft, only: IX_SW, IX_VNE, ENGINE_POLAR_JET, IX_S_REF, IX_T_SL, IX_C_SL, IX_MMO, IX_VMO, IX_HMAX
-    use fp_jet_model, only: M_PER_FT, envelope_tas_max
+    use fp_jet_model, only: derive_polar_jet
     integer, intent(in) :: engine
     real(dp), intent(inout) :: ac(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    status = FP_OK
-    message = ''
     if (size(ac) /= NAC) then
       call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size'); return
     end if
-    if (engine /= ENGINE_POLAR_JET) return
-    if (.not. (ac(IX_S_REF) > 0.0_dp)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'S_REF: must be positive'); return
-    else if (.not. (ac(IX_T_SL) > 0.0_dp)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'T_SL: must be positive'); return
-    else if (.not. (ac(IX_C_SL) > 0.0_dp)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'C_SL: must be positive'); return
-    else if (.not. (ac(IX_MMO) > 0.0_dp .and. ac(IX_MMO) < 1.0_dp)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'MMO: must be between 0 and 1'); return
-    else if (.not. (ac(IX_VMO) > 0.0_dp .and. ac(IX_HMAX) > 0.0_dp)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'VMO, HMAX: must be positive'); return
-    end if
-    ac(IX_SW) = ac(IX_S_REF) / M_PER_FT**2
-    if (.not. (ac(IX_VNE) > 0.0_dp)) ac(IX_VNE) = envelope_tas_max(ac)
+    call derive_polar_jet(engine, ac, status, message)
   end subroutine aircraft_derive
 
-  !> Level-flight performance at ISA of points (h(i) ft, v(i) kt TAS) at weight w (lb):
-  !> fuel flow (lb/h), drag (lbf), maximum thrust (lbf) and fuel flow (lb/h), Mach, CAS (kt),
-  !> C_L and limit (0 within, 1 drag above the maximum thrust, 2 beyond VMO/MMO/HMAX).
-  !> fps_per_kt is the knot of the report's forms (F-01; Table B-2 took 6080/3600).
+  !> fp_performance's performance_table: level flight at ISA at the points (h(i) ft, v(i) kt
+  !> TAS), weight w (lb): fuel flow (lb/h), drag (lbf), maximum thrust (lbf) and fuel flow
+  !> (lb/h), Mach, CAS (kt), C_L, limit (0 within, 1 above the maximum thrust, 2 beyond
+  !> VMO/MMO/HMAX); fps_per_kt the knot of the report's forms (F-01).
   subroutine level_performance(engine, ac, h, v, w, fps_per_kt, flow, drag, thrust_max, flow_max, mach, &
       cas, cl, limit, status, message)
-    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-    use fp_performance, only: level_point
+    use fp_performance, only: performance_table
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), h(:), v(:)
     real(dp), intent(in) :: w, fps_per_kt
@@ -430,66 +411,33 @@ contains
     integer, intent(inout) :: limit(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    integer :: i, n
     call check_aircraft(engine, ac, status, message)
     if (status /= FP_OK) return
-    n = size(h)
     if (any([size(v), size(flow), size(drag), size(thrust_max), size(flow_max), size(mach), size(cas), &
-             size(cl), size(limit)] /= n)) then
+             size(cl), size(limit)] /= size(h))) then
       call set_error(status, message, FP_ERR_SIZE, 'performance: arrays of different sizes'); return
     end if
-    if (.not. (w > 0.0_dp .and. ieee_is_finite(w))) then
-      call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive finite weight in lb'); return
-    end if
-    if (.not. (fps_per_kt > 0.0_dp)) then
-      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt: must be positive'); return
-    end if
-    do i = 1, n
-      if (.not. (ieee_is_finite(h(i)) .and. h(i) >= 0.0_dp .and. h(i) <= 65616.0_dp)) then
-        call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 65,616 ft (the ISA to 20 km)'); return
-      end if
-      if (.not. (ieee_is_finite(v(i)) .and. v(i) > 0.0_dp)) then
-        call set_error(status, message, FP_ERR_VALUE, 'tas: must be a positive finite speed in kt'); return
-      end if
-      call level_point(engine, ac, h(i), v(i), w, fps_per_kt, flow(i), drag(i), thrust_max(i), flow_max(i), &
-        mach(i), cas(i), cl(i), limit(i))
-    end do
+    call performance_table(engine, ac, h, v, w, fps_per_kt, flow, drag, thrust_max, flow_max, mach, cas, cl, &
+      limit, status, message)
   end subroutine level_performance
 
-  !> True airspeed (kt) of Mach numbers mach(i) at ISA altitudes h(i) (ft).
+  !> fp_performance's tas_of_mach: true airspeed (kt) of Mach numbers at ISA altitudes (ft).
   subroutine tas_for_mach(h, mach, v, status, message)
-    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-    use fp_jet_model, only: M_PER_FT, MPS_PER_KT, isa, speed_of_sound
+    use fp_performance, only: tas_of_mach
     real(dp), intent(in) :: h(:), mach(:)
     real(dp), intent(inout) :: v(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    real(dp) :: temp, p, rho
-    integer :: i
-    status = FP_OK
-    message = ''
     if (size(mach) /= size(h) .or. size(v) /= size(h)) then
       call set_error(status, message, FP_ERR_SIZE, 'tas_for_mach: arrays of different sizes'); return
     end if
-    do i = 1, size(h)
-      if (.not. (mach(i) > 0.0_dp .and. mach(i) < 1.0_dp)) then
-        call set_error(status, message, FP_ERR_VALUE, 'mach: must be between 0 and 1'); return
-      end if
-      if (.not. (ieee_is_finite(h(i)) .and. h(i) >= 0.0_dp .and. h(i) <= 65616.0_dp)) then
-        call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 65,616 ft (the ISA to 20 km)'); return
-      end if
-      call isa(h(i) * M_PER_FT, temp, p, rho)
-      v(i) = mach(i) * speed_of_sound(temp) / MPS_PER_KT
-    end do
+    call tas_of_mach(h, mach, v, status, message)
   end subroutine tas_for_mach
 
-  !> The polar jet's thrust ceiling (ft, ISA) at weight w (lb) with a residual rate of climb
-  !> roc_fpm (ft/min): the highest altitude where some speed of the envelope climbs at roc.
+  !> fp_jet_model's jet_thrust_ceiling: the polar jet's thrust ceiling (ft, ISA) at weight w
+  !> (lb) with the residual climb roc_fpm (ft/min).
   subroutine jet_ceiling(engine, ac, w, roc_fpm, ceiling_ft, status, message)
-    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-    use fp_status, only: FP_ERR_AIRCRAFT
-    use fp_aircraft, only: ENGINE_POLAR_JET
-    use fp_jet_model, only: M_PER_FT, KG_PER_LB, G0, thrust_ceiling
+    use fp_jet_model, only: jet_thrust_ceiling
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:)
     real(dp), intent(in) :: w, roc_fpm
@@ -499,13 +447,7 @@ contains
     ceiling_ft = 0.0_dp
     call check_aircraft(engine, ac, status, message)
     if (status /= FP_OK) return
-    if (engine /= ENGINE_POLAR_JET) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the thrust ceiling needs the polar jet model'); return
-    end if
-    if (.not. (w > 0.0_dp .and. ieee_is_finite(w) .and. roc_fpm >= 0.0_dp .and. ieee_is_finite(roc_fpm))) then
-      call set_error(status, message, FP_ERR_VALUE, 'weight, rate of climb: must be finite, weight positive'); return
-    end if
-    ceiling_ft = thrust_ceiling(ac, w * KG_PER_LB * G0, roc_fpm * M_PER_FT / 60.0_dp) / M_PER_FT
+    call jet_thrust_ceiling(engine, ac, w, roc_fpm, ceiling_ft, status, message)
   end subroutine jet_ceiling
 
   !> fp_turbojet_fit's fit_turbojet: the report's turbojet constants acm (NAC) fitted to the
@@ -515,10 +457,7 @@ contains
   !> (lb/h); a_sd (%), lam_sd(2) (%), npts.
   subroutine turbojet_constants_fit(engine, ac, hgrid, mgrid, wgrid, cl_max, sched, acm, used, v_kt, cl, &
       ref_flow, fit_flow, a_sd, lam_sd, npts, status, message)
-    use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-    use fp_status, only: FP_ERR_AIRCRAFT
-    use fp_aircraft, only: ENGINE_POLAR_JET
-    use fp_turbojet_fit, only: fit_turbojet
+    use fp_turbojet_fit, only: fit_turbojet, check_fit_inputs
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), hgrid(:), mgrid(:), wgrid(:), sched(:)
     real(dp), intent(in) :: cl_max
@@ -532,45 +471,30 @@ contains
     npts = 0
     call check_aircraft(engine, ac, status, message)
     if (status /= FP_OK) return
-    if (engine /= ENGINE_POLAR_JET) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the turbojet fit needs the polar jet model'); return
+    if (size(acm) /= NAC .or. size(lam_sd) /= 2) then
+      call set_error(status, message, FP_ERR_SIZE, 'turbojet fit: acm must have NAC, lam_sd 2 elements'); return
     end if
-    if (size(acm) /= NAC .or. size(sched) /= 5 .or. size(lam_sd) /= 2) then
-      call set_error(status, message, FP_ERR_SIZE, 'turbojet fit: acm must have NAC, sched 5, lam_sd 2 elements')
-      return
-    end if
-    if (.not. (cl_max > 0.0_dp) .or. any(.not. ieee_is_finite(sched)) .or. any(sched < 0.0_dp)) then
-      call set_error(status, message, FP_ERR_VALUE, 'turbojet fit: cl_max and the schedule must be positive'); return
-    end if
+    call check_fit_inputs(engine, cl_max, sched, status, message)
+    if (status /= FP_OK) return
     call fit_turbojet(ac, hgrid, mgrid, wgrid, cl_max, sched, acm_, used, v_kt, cl, ref_flow, fit_flow, &
       a_sd, lam, npts, status, message)
     acm = acm_
     lam_sd = lam
   end subroutine turbojet_constants_fit
 
-  !> Mach number and CAS (kt) at path nodes of pressure altitude hp (ft, Section 4.3 step 5)
-  !> and true airspeed v (kt): the node's temperature is step 5's read back, 59 - 0.003566 hp
-  !> (deg F), its density A-14/A-15's, its pressure rho R Theta.
+  !> fp_performance's path_mach_cas: Mach and CAS (kt) at path nodes of pressure altitude hp
+  !> (ft, step 5) and TAS v (kt).
   subroutine path_speeds(hp, v, mach, cas, status, message)
-    use fp_atmosphere, only: density_a14
-    use fp_jet_model, only: MPS_PER_KT, R_AIR, slug_ft3_to_si, speed_of_sound, cas_from_tas
+    use fp_performance, only: path_mach_cas
     real(dp), intent(in) :: hp(:), v(:)
     real(dp), intent(inout) :: mach(:), cas(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    real(dp) :: temp_f, temp, p
-    integer :: i
     status = FP_OK
     message = ''
     if (any([size(v), size(mach), size(cas)] /= size(hp))) then
       call set_error(status, message, FP_ERR_SIZE, 'path_speeds: arrays of different sizes'); return
     end if
-    do i = 1, size(hp)
-      temp_f = 59.0_dp - 0.003566_dp * hp(i)
-      temp = (temp_f + 459.67_dp) / 1.8_dp
-      p = slug_ft3_to_si(density_a14(temp_f, hp(i))) * R_AIR * temp
-      mach(i) = v(i) * MPS_PER_KT / speed_of_sound(temp)
-      cas(i) = cas_from_tas(v(i) * MPS_PER_KT, p, temp) / MPS_PER_KT
-    end do
+    call path_mach_cas(hp, v, mach, cas)
   end subroutine path_speeds
 end module fuelplan_api

@@ -9,9 +9,11 @@
 !>   (13)-(14) T_M = T_SL delta (1 + 0.2 M^2)^3.5 (1 - 0.49 sqrt M) / theta  (W_TO cancels, F-71)
 !>   (15)-(16) c = c_SL sqrt(theta) (1 + 1.2 M)                             (L_H, a_SL cancel, F-73)
 module fp_jet_model
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_AIRCRAFT, FP_ERR_VALUE, set_error
   use fp_aircraft, only: NAC, IX_S_REF, IX_T_SL, IX_C_SL, IX_CD0I, IX_CD1I, IX_CD2I, IX_K0J, &
-    IX_K1J, IX_K2J, IX_VMO, IX_MMO, IX_HMAX
+    IX_K1J, IX_K2J, IX_VMO, IX_MMO, IX_HMAX, IX_SW, IX_VNE, ENGINE_POLAR_JET
   implicit none
   private
 
@@ -33,7 +35,8 @@ module fp_jet_model
 
   public :: isa, speed_of_sound, compressibility_k, drag_coefficient, polar_drag, max_thrust, &
     specific_fuel_consumption, cas_from_tas, tas_from_cas, level_flight, envelope_ok, thrust_ceiling, &
-    envelope_tas_max, isa_pressure_altitude, slug_ft3_to_si, polar_jet_state, node_in_envelope
+    envelope_tas_max, isa_pressure_altitude, slug_ft3_to_si, polar_jet_state, node_in_envelope, &
+    derive_polar_jet, jet_thrust_ceiling
 
 contains
 
@@ -278,4 +281,56 @@ contains
     node_in_envelope = envelope_ok(ac, v * MPS_PER_KT / speed_of_sound(temp), &
       cas_from_tas(v * MPS_PER_KT, p, temp) / MPS_PER_KT, isa_pressure_altitude(p) / M_PER_FT)
   end function node_in_envelope
+
+  !> An aircraft's derived constants, in place, before fp_aircraft's check_constants. For the
+  !> polar jet its own constants are checked, then SW (ft^2) = S_REF / 0.3048^2 (FIDELITY F-70)
+  !> and, when 0, VNE (kt TAS) = the envelope's highest TAS (F-74). Other forms: nothing.
+  pure subroutine derive_polar_jet(engine, ac, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(inout) :: ac(NAC)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (engine /= ENGINE_POLAR_JET) return
+    if (.not. (ac(IX_S_REF) > 0.0_dp .and. ieee_is_finite(ac(IX_S_REF)))) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'S_REF: must be a positive area in m^2')
+    else if (.not. (ac(IX_T_SL) > 0.0_dp .and. ieee_is_finite(ac(IX_T_SL)))) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'T_SL: must be a positive thrust in N')
+    else if (.not. (ac(IX_C_SL) > 0.0_dp .and. ieee_is_finite(ac(IX_C_SL)))) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'C_SL: must be a positive kg/(s N)')
+    else if (.not. (ac(IX_MMO) > 0.0_dp .and. ac(IX_MMO) < 1.0_dp)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'MMO: must be between 0 and 1')
+    else if (.not. (ac(IX_VMO) > 0.0_dp .and. ieee_is_finite(ac(IX_VMO)))) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'VMO: must be a positive CAS in kt')
+    else if (.not. (ac(IX_HMAX) > 0.0_dp .and. ac(IX_HMAX) <= H_ISA_TOP / M_PER_FT)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'HMAX: must be 0 to 65,616 ft (the ISA to 20 km)')
+    end if
+    if (status /= FP_OK) return
+    ac(IX_SW) = ac(IX_S_REF) / M_PER_FT**2
+    if (.not. (ac(IX_VNE) > 0.0_dp)) ac(IX_VNE) = envelope_tas_max(ac)
+  end subroutine derive_polar_jet
+
+  !> The thrust ceiling (ft, ISA) at weight w (lb) with the residual climb roc_fpm (ft/min),
+  !> checked: thrust_ceiling in the planner's units.
+  pure subroutine jet_thrust_ceiling(engine, ac, w, roc_fpm, ceiling_ft, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(NAC), w, roc_fpm
+    real(dp), intent(out) :: ceiling_ft
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    ceiling_ft = 0.0_dp
+    if (engine /= ENGINE_POLAR_JET) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the thrust ceiling needs the polar jet model'); return
+    end if
+    if (.not. (w > 0.0_dp .and. ieee_is_finite(w))) then
+      call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive finite weight in lb'); return
+    end if
+    if (.not. (roc_fpm >= 0.0_dp .and. ieee_is_finite(roc_fpm))) then
+      call set_error(status, message, FP_ERR_VALUE, 'rate of climb: must be finite and >= 0 ft/min'); return
+    end if
+    ceiling_ft = thrust_ceiling(ac, w * KG_PER_LB * G0, roc_fpm * M_PER_FT / 60.0_dp) / M_PER_FT
+  end subroutine jet_thrust_ceiling
 end module fp_jet_model

@@ -3,12 +3,15 @@
 !> the ISA at the altitude (F-02's law below the tropopause, the isothermal layer above; F-75)
 !> and their level-flight F_n = drag; the polar jet takes fortran/jet_model.f90.
 module fp_performance
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, set_error
+  use fp_atmosphere, only: density_a14
   use fp_aircraft, only: NAC, ENGINE_TURBOJET, ENGINE_TURBOPROP, ENGINE_PISTON, ENGINE_POLAR_JET, &
     IX_SW, PHASE_CRUISE
   use fp_fuel_burn, only: thrust_fn, segment_burn, max_fuel_flow
-  use fp_jet_model, only: M_PER_FT, KG_PER_LB, N_PER_LBF, MPS_PER_KT, isa, speed_of_sound, &
-    cas_from_tas, level_flight, envelope_ok
+  use fp_jet_model, only: M_PER_FT, KG_PER_LB, N_PER_LBF, MPS_PER_KT, R_AIR, H_ISA_TOP, isa, speed_of_sound, &
+    cas_from_tas, level_flight, envelope_ok, slug_ft3_to_si
   implicit none
   private
 
@@ -17,7 +20,7 @@ module fp_performance
   integer, parameter, public :: PERF_OVER_THRUST = 1    !< drag above the maximum thrust (or flow)
   integer, parameter, public :: PERF_OVER_ENVELOPE = 2  !< beyond VMO, MMO or HMAX
 
-  public :: level_point, slug_per_ft3
+  public :: level_point, slug_per_ft3, performance_table, tas_of_mach, path_mach_cas
 
 contains
 
@@ -77,4 +80,81 @@ contains
     if (drag > thrust_max) limit = PERF_OVER_THRUST
     if (.not. envelope_ok(ac, mach, cas, h)) limit = PERF_OVER_ENVELOPE
   end subroutine level_point
+
+  !> level_point at every (h(i) ft, v(i) kt) at weight w (lb), the values checked first.
+  pure subroutine performance_table(engine, ac, h, v, w, fps_per_kt, flow, drag, thrust_max, flow_max, mach, &
+      cas, cl, limit, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(NAC), h(:), v(:), w, fps_per_kt
+    real(dp), intent(out) :: flow(:), drag(:), thrust_max(:), flow_max(:), mach(:), cas(:), cl(:)
+    integer, intent(out) :: limit(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    status = FP_OK
+    message = ''
+    if (.not. (w > 0.0_dp .and. ieee_is_finite(w))) then
+      call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive finite weight in lb'); return
+    end if
+    if (.not. (fps_per_kt > 0.0_dp .and. ieee_is_finite(fps_per_kt))) then
+      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt: must be positive'); return
+    end if
+    do i = 1, size(h)
+      call check_altitude(h(i), status, message)
+      if (status /= FP_OK) return
+      if (.not. (ieee_is_finite(v(i)) .and. v(i) > 0.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'tas: must be a positive finite speed in kt'); return
+      end if
+      call level_point(engine, ac, h(i), v(i), w, fps_per_kt, flow(i), drag(i), thrust_max(i), flow_max(i), &
+        mach(i), cas(i), cl(i), limit(i))
+    end do
+  end subroutine performance_table
+
+  !> True airspeed (kt) of Mach numbers mach(i) at ISA altitudes h(i) (ft).
+  pure subroutine tas_of_mach(h, mach, v, status, message)
+    real(dp), intent(in) :: h(:), mach(:)
+    real(dp), intent(out) :: v(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: temp, p, rho
+    integer :: i
+    status = FP_OK
+    message = ''
+    do i = 1, size(h)
+      if (.not. (mach(i) > 0.0_dp .and. mach(i) < 1.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'mach: must be between 0 and 1'); return
+      end if
+      call check_altitude(h(i), status, message)
+      if (status /= FP_OK) return
+      call isa(h(i) * M_PER_FT, temp, p, rho)
+      v(i) = mach(i) * speed_of_sound(temp) / MPS_PER_KT
+    end do
+  end subroutine tas_of_mach
+
+  !> Mach number and CAS (kt) at path nodes of pressure altitude hp (ft, Section 4.3 step 5)
+  !> and true airspeed v (kt): the node's temperature is step 5's read back, 59 - 0.003566 hp
+  !> (deg F), its density A-14/A-15's, its pressure rho R Theta (F-76).
+  pure subroutine path_mach_cas(hp, v, mach, cas)
+    real(dp), intent(in) :: hp(:), v(:)
+    real(dp), intent(out) :: mach(:), cas(:)
+    real(dp) :: temp_f, temp, p
+    integer :: i
+    do i = 1, size(hp)
+      temp_f = 59.0_dp - 0.003566_dp * hp(i)
+      temp = (temp_f + 459.67_dp) / 1.8_dp
+      p = slug_ft3_to_si(density_a14(temp_f, hp(i))) * R_AIR * temp
+      mach(i) = v(i) * MPS_PER_KT / speed_of_sound(temp)
+      cas(i) = cas_from_tas(v(i) * MPS_PER_KT, p, temp) / MPS_PER_KT
+    end do
+  end subroutine path_mach_cas
+
+  pure subroutine check_altitude(h, status, message)
+    real(dp), intent(in) :: h
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (.not. (ieee_is_finite(h) .and. h >= 0.0_dp .and. h <= H_ISA_TOP / M_PER_FT)) &
+      call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 65,616 ft (the ISA to 20 km)')
+  end subroutine check_altitude
 end module fp_performance

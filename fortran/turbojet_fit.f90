@@ -15,8 +15,9 @@
 !>   WFIDLE:   the polar jet's idle flow (F-78).
 module fp_turbojet_fit
   use fp_kinds, only: dp
-  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_COUNT, set_error
-  use fp_aircraft, only: NAC, IX_SW, IX_S_REF, IX_T_SL, IX_GD, IX_WFIDLE, IX_VNE, IX_VS, IX_MTOW, &
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_COUNT, FP_ERR_AIRCRAFT, set_error
+  use fp_aircraft, only: NAC, ENGINE_POLAR_JET, IX_SW, IX_S_REF, IX_T_SL, IX_GD, IX_WFIDLE, IX_VNE, IX_VS, IX_MTOW, &
     IX_OEW, IX_A_TAKEOFF, IX_VMO, IX_MMO, IX_HMAX, IX_WUNREACH
   use fp_jet_model, only: M_PER_FT, KG_PER_LB, N_PER_LBF, MPS_PER_KT, G0, P_SL_ISA, T_SL_ISA, isa, &
     speed_of_sound, polar_drag, max_thrust, specific_fuel_consumption, cas_from_tas, tas_from_cas, &
@@ -24,7 +25,7 @@ module fp_turbojet_fit
   implicit none
   private
 
-  public :: fit_turbojet
+  public :: fit_turbojet, check_fit_inputs
 
 contains
 
@@ -301,6 +302,25 @@ contains
       row = coef / [1.0e16_dp, 1.0e12_dp, 1.0e8_dp, 1.0e4_dp, 1.0_dp]
     end subroutine flow_row
   end subroutine fit_turbojet
+
+  !> The fit needs the polar jet, a positive C_L limit and a schedule of 5 non-negative speeds.
+  pure subroutine check_fit_inputs(engine, cl_max, sched, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: cl_max, sched(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (engine /= ENGINE_POLAR_JET) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the turbojet fit needs the polar jet model')
+    else if (size(sched) /= 5) then
+      call set_error(status, message, FP_ERR_SIZE, 'schedule: 5 speeds (takeoff M; climb CAS, M; cruise CAS, M)')
+    else if (.not. (cl_max > 0.0_dp .and. ieee_is_finite(cl_max))) then
+      call set_error(status, message, FP_ERR_VALUE, 'cl_max: must be positive')
+    else if (any(.not. ieee_is_finite(sched)) .or. any(sched < 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'schedule: the speeds must be finite and >= 0')
+    end if
+  end subroutine check_fit_inputs
 
   !> a x = b by Gaussian elimination with partial pivoting (a small and square).
   pure subroutine solve(a, b, x, ok)
