@@ -113,6 +113,7 @@ py.install_sources(
   'python/fuelplan/logbook.py',
   'python/fuelplan/review.py',
   'python/fuelplan/adapt.py',
+  'python/fuelplan/compare_aircraft.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',
