@@ -177,7 +177,8 @@ def test_descent_energy_state_matches_scipy():
         return hs, drag(hs, np.sqrt(2 * G * (e - hs)), m)
     pts = [best(e) for e in es]
     hs = np.array([p[0] for p in pts])
-    x = np.trapezoid(m * G / np.array([p[1] for p in pts]), es)
+    f = m * G / np.array([p[1] for p in pts])
+    x = float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(es)))      # the trapezoidal rule
     assert c.optimal_range_m == pytest.approx(x, abs=2.0), f"core {c.optimal_range_m:.1f} m, scipy {x:.1f} m"
     assert np.all(np.diff(hs) >= -1.0) and c.optimal_monotone, "h*(E) must rise with E"
 
