@@ -30,7 +30,7 @@ module fuelplan_api
   ! Issue 12 (the standard procedures of Franco et al.): the block at the end of this file.
   public :: procedure_columns, procedure_results, procedure_speeds, procedure_climb, procedure_climb_optimize, &
     procedure_climb_optimum, procedure_descent, procedure_descent_optimize, procedure_descent_optimum, &
-    procedure_cruise, procedure_cruise_optimum
+    procedure_cruise, procedure_cruise_optimum, procedure_cruise_dp
 
 contains
 
@@ -782,4 +782,22 @@ contains
     if (status /= FP_OK) return
     call cruise_optimum(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
   end subroutine procedure_cruise_optimum
+  !> The cruise's dynamic program over speed with the cost index searched for t_f (F-94's
+  !> check): nstage equal stages, speeds v_lo to v_hi in steps dv (m/s; v_i, v_f on the grid).
+  !> res: fuel (kg) at t_f, CI (kg/s), the bracketing times (s) and fuels (kg), CI solves.
+  subroutine procedure_cruise_dp(engine, ac, w_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
+      prof, np, res, status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: cruise_dynamic_program
+    integer, intent(in) :: engine, nstage
+    real(dp), intent(in) :: ac(:), w_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, v_lo, v_hi, dv
+    real(dp), intent(inout) :: prof(:, :), res(:)
+    integer, intent(out) :: np, status
+    character(len=MSG_LEN), intent(out) :: message
+    np = 0
+    call procedure_check(engine, ac, w_i, [h], prof, res, status, message)
+    if (status /= FP_OK) return
+    call cruise_dynamic_program(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
+      prof, np, res, status, message)
+  end subroutine procedure_cruise_dp
 end module fuelplan_api

@@ -43,7 +43,7 @@ module fp_procedures
   real(dp), parameter :: MACH_LIMIT = 0.98_dp
 
   public :: law_speed, climb_procedure, climb_optimize, climb_energy_state, descent_procedure, &
-    descent_optimize, descent_energy_state, cruise_procedure, cruise_optimum
+    descent_optimize, descent_energy_state, cruise_procedure, cruise_optimum, cruise_dynamic_program
 
 contains
 
@@ -1005,4 +1005,136 @@ contains
       if (.not. ok) y(1) = BIG
     end function total
   end subroutine cruise_optimum
+  !> The minimum-fuel cruise with fixed time by a dynamic program over speed (F-94's check): the
+  !> distance x_f in nstage equal stages, the speed on the grid v_lo, v_lo + dv, ... v_hi (v_i
+  !> and v_f on it); a stage from speed V1 to V2 flies constant acceleration (V^2 linear in x):
+  !> T = m (V2^2 - V1^2)/(2 dx) + D(Vbar), t = 2 dx/(V1 + V2), fuel c T t at Vbar = (V1 + V2)/2,
+  !> allowed when pi_min T_M <= T <= pi_max T_M. The objective fuel + CI t (CI, kg/s, the cost
+  !> index) is minimized backward from (x_f, v_f); the tables take the mass of each stage from
+  !> the constant-Mach procedure's fuel (linear in x), the chosen path is then flown forward with
+  !> its own mass. CI is bisected until the path's times bracket t_f, and the fuel at t_f is
+  !> interpolated between the two. res: 1 fuel (kg) at t_f, 2 CI (kg/s), 3 and 4 the bracketing
+  !> times (s), 5 and 6 their fuels (kg), 7 CI solves. prof: the path at the stage ends.
+  subroutine cruise_dynamic_program(ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
+      prof, np, res, status, message)
+    real(dp), intent(in) :: ac(NAC), m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, v_lo, v_hi, dv
+    integer, intent(in) :: nstage
+    real(dp), intent(inout) :: prof(:, :)
+    integer, intent(out) :: np
+    real(dp), intent(out) :: res(NRES)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp), allocatable :: dtab(:, :), ctab(:, :), ttab(:, :), mk(:), jn(:), jc(:)
+    integer, allocatable :: choice(:, :), path(:)
+    real(dp) :: pres(NRES), dummy(0, NCOL), dx, vbar, th, ci_a, ci_b, ci, t, fuel, t_a, t_b, f_a, f_b
+    integer :: nv, ji, jf, k, s, n, it, nsolve
+    logical :: ok
+    res = 0.0_dp
+    np = 0
+    call cruise_procedure(ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, dummy, n, pres, status, message)
+    if (status /= FP_OK) return
+    if (.not. (nstage >= 2 .and. nstage <= 100000 .and. dv > 0.0_dp .and. v_hi > v_lo .and. v_lo > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'dynamic program: need 2 or more stages, dv > 0, 0 < v_lo < v_hi')
+      return
+    end if
+    nv = nint((v_hi - v_lo) / dv) + 1
+    ji = nint((v_i - v_lo) / dv) + 1
+    jf = nint((v_f - v_lo) / dv) + 1
+    if (nv > 20000 .or. abs(v_lo + (ji - 1) * dv - v_i) > 1.0e-6_dp .or. abs(v_lo + (jf - 1) * dv - v_f) > 1.0e-6_dp &
+        .or. ji < 1 .or. ji > nv .or. jf < 1 .or. jf > nv) then
+      call set_error(status, message, FP_ERR_VALUE, 'dynamic program: v_i and v_f must be nodes of the speed grid')
+      return
+    end if
+    dx = x_f / nstage
+    allocate (dtab(2:2 * nv, nstage), ctab(2:2 * nv, nstage), ttab(2:2 * nv, nstage), mk(nstage), jn(nv), jc(nv), &
+      choice(nv, nstage), path(0:nstage))
+    do k = 1, nstage
+      mk(k) = m_i - pres(1) * (k - 0.5_dp) / nstage
+      do s = 2, 2 * nv
+        vbar = v_lo + 0.5_dp * (s - 2) * dv
+        call forces(ac, h, vbar, mk(k), 1.0_dp, th, dtab(s, k), ctab(s, k), ttab(s, k), ok)
+        if (.not. ok) dtab(s, k) = BIG
+      end do
+    end do
+    ! bisection on CI: a higher cost index flies faster
+    ci_a = -5.0_dp
+    ci_b = 5.0_dp
+    nsolve = 0
+    call solve(ci_a, t_a, f_a)
+    call solve(ci_b, t_b, f_b)
+    if (.not. (t_a >= t_f .and. t_b <= t_f)) then
+      call set_error(status, message, FP_ERR_INFEASIBLE, 'dynamic program: no cost index in -5..5 kg/s meets the &
+        &arrival time'); return
+    end if
+    do it = 1, 60
+      ci = 0.5_dp * (ci_a + ci_b)
+      call solve(ci, t, fuel)
+      if (t >= t_f) then
+        ci_a = ci; t_a = t; f_a = fuel
+      else
+        ci_b = ci; t_b = t; f_b = fuel
+      end if
+      if (ci_b - ci_a < 1.0e-7_dp) exit
+    end do
+    fuel = f_a
+    if (t_a > t_b) fuel = f_a + (f_b - f_a) * (t_a - t_f) / (t_a - t_b)
+    call solve(ci_a, t, f_a, record=.true.)
+    res(1:7) = [fuel, 0.5_dp * (ci_a + ci_b), t_a, t_b, f_a, f_b, real(nsolve, dp)]
+  contains
+    !> Backward over the stages at cost index c, then the chosen path flown forward with its own
+    !> mass: time tt (s) and fuel ff (kg).
+    subroutine solve(c, tt, ff, record)
+      real(dp), intent(in) :: c
+      real(dp), intent(out) :: tt, ff
+      logical, intent(in), optional :: record
+      real(dp) :: best, cost, v1, v2, tm, dr, cc, tstage, thrust, m, y(3)
+      integer :: kk, j, j2, jb
+      logical :: okk
+      nsolve = nsolve + 1
+      jn = BIG
+      jn(jf) = 0.0_dp
+      do kk = nstage, 1, -1
+        do j = 1, nv
+          v1 = v_lo + (j - 1) * dv
+          best = BIG
+          jb = 0
+          do j2 = 1, nv
+            if (jn(j2) >= BIG) cycle
+            v2 = v_lo + (j2 - 1) * dv
+            thrust = mk(kk) * (v2**2 - v1**2) / (2.0_dp * dx) + dtab(j + j2, kk)
+            if (thrust > pi_max * ttab(j + j2, kk) .or. thrust < pi_min * ttab(j + j2, kk)) cycle
+            tstage = 2.0_dp * dx / (v1 + v2)
+            cost = jn(j2) + (ctab(j + j2, kk) * thrust + c) * tstage
+            if (cost < best) then
+              best = cost; jb = j2
+            end if
+          end do
+          jc(j) = best
+          choice(j, kk) = jb
+        end do
+        jn = jc
+      end do
+      tt = BIG
+      ff = BIG
+      if (jn(ji) >= BIG) return
+      path(0) = ji
+      do kk = 1, nstage
+        path(kk) = choice(path(kk - 1), kk)
+      end do
+      m = m_i
+      y = [0.0_dp, m_i, 0.0_dp]
+      if (present(record)) call put(prof, np, 0.0_dp, 0.0_dp, h, v_i, m_i, 0.0_dp, 0.0_dp)
+      do kk = 1, nstage
+        v1 = v_lo + (path(kk - 1) - 1) * dv
+        v2 = v_lo + (path(kk) - 1) * dv
+        call forces(ac, h, 0.5_dp * (v1 + v2), y(2), 1.0_dp, thrust, dr, cc, tm, okk)
+        thrust = y(2) * (v2**2 - v1**2) / (2.0_dp * dx) + dr
+        tstage = 2.0_dp * dx / (v1 + v2)
+        y = y + [tstage, -cc * max(thrust, 0.0_dp) * tstage, dx]
+        if (present(record)) call put(prof, np, y(1), y(3), h, v2, y(2), 0.0_dp, thrust / tm)
+      end do
+      tt = y(1)
+      ff = m_i - y(2)
+    end subroutine solve
+  end subroutine cruise_dynamic_program
 end module fp_procedures

@@ -277,3 +277,14 @@ def test_cli_json_keys_and_errors(capsys):
     assert cli_main(["procedures", "descent", "--weight-kn", "-5"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "weight_kn" in err[0]
+
+
+def test_cruise_dynamic_program_converges_to_the_singular_arc():
+    """F-94: the dynamic program over speed with the cost index searched for t_f lies above the
+    singular arc and closes on it as the stages shrink (first order in the stage length)."""
+    c200 = procedures.cruise(1500.0, 10.0, dp_stages=200, dp_speed_step_mps=0.5)
+    c400 = procedures.cruise(1500.0, 10.0, dp_stages=400, dp_speed_step_mps=0.5)
+    d200, d400 = c200.dp_fuel_kg - c200.optimal_fuel_kg, c400.dp_fuel_kg - c400.optimal_fuel_kg
+    assert 0.0 < d200 < 30.0, f"200 stages: the DP {d200:.2f} kg above the arc"
+    assert 0.0 < d400 < 0.6 * d200, f"400 stages: {d400:.2f} kg above the arc (200 stages: {d200:.2f} kg)"
+    assert abs(2 * d400 - d200) < 3.0, f"extrapolated to zero stage length: {2 * d400 - d200:.2f} kg"

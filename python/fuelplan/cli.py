@@ -425,7 +425,8 @@ def _cmd_procedures(args) -> int:
     elif kind == "cruise":
         weights = args.weight_kn or procedures.CRUISE_WEIGHTS_KN
         times = args.arrival_time_h or procedures.CRUISE_TIMES_H
-        cases = [procedures.cruise(w, t, aircraft=args.aircraft) for w in weights for t in times]
+        cases = [procedures.cruise(w, t, aircraft=args.aircraft, dp_stages=args.dynamic_program)
+                 for w in weights for t in times]
     else:
         weights = args.weight_kn or procedures.DESCENT_WEIGHTS_KN
         cases = [procedures.descent(w, aircraft=args.aircraft) for w in weights]
@@ -561,6 +562,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "(default 1.0; not in the paper, docs/fidelity.md F-90)")
     p.add_argument("--cas-max-kt", type=float, default=400.0, metavar="KT", help="upper bound of the climb CAS "
                    "CAS_c, kt (default 400; the paper's box (8) is the descent's, F-90)")
+    p.add_argument("--dynamic-program", type=int, metavar="STAGES", help="cruise: also the dynamic program over "
+                   "speed (STAGES equal stages, 0.25 m/s speed grid) with the cost index searched for t_f")
     p.add_argument("--aircraft", default="b767_300er", help="a polar-jet aircraft (default b767_300er)")
     p.add_argument("--json", action="store_true", help="print a JSON list, one object per case")
     p.add_argument("--plot", metavar="FILE", help="draw the analogues of the paper's figures (.png or .svg; "

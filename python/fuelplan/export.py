@@ -167,8 +167,11 @@ def procedures_json(kind: str, cases: list) -> list[dict]:
                         "optimal_fuel_kg": round(c.optimal_fuel_kg, 3), "optimal_time_s": round(c.optimal_time_s, 3),
                         "optimal_range_m": round(c.optimal_range_m, 1), "rating": c.rating})
         elif kind == "cruise":
-            out.append({"weight_kn": c.weight_kn, "arrival_time_h": c.arrival_time_h, "mach": round(c.mach, 5),
-                        "fuel_kg": round(c.fuel_kg, 3), "optimal_fuel_kg": round(c.optimal_fuel_kg, 3)})
+            row = {"weight_kn": c.weight_kn, "arrival_time_h": c.arrival_time_h, "mach": round(c.mach, 5),
+                   "fuel_kg": round(c.fuel_kg, 3), "optimal_fuel_kg": round(c.optimal_fuel_kg, 3)}
+            if c.dp_fuel_kg is not None:
+                row.update(dp_fuel_kg=round(c.dp_fuel_kg, 3), dp_cost_index_kg_s=round(c.dp_cost_index_kg_s, 5))
+            out.append(row)
         else:
             out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "range_m": round(c.range_m, 1),
                         "time_s": round(c.time_s, 3), "optimal_range_m": round(c.optimal_range_m, 1),

@@ -174,12 +174,18 @@ class CruiseCase:
     optimal_rating: tuple[float, float]   #: lowest and highest pi on the singular arc
     procedure: Profile
     optimum: Profile
+    #: The dynamic program over speed with the cost index searched for t_f (F-94's check),
+    #: when asked for: its fuel (kg) at t_f and cost index (kg/s); None otherwise.
+    dp_fuel_kg: float | None = None
+    dp_cost_index_kg_s: float | None = None
 
 
 def cruise(weight_kn: float, arrival_time_h: float, *, aircraft=None, pi_max: float = CRUISE_PI_MAX,
-           pi_min: float = CRUISE_PI_MIN, case: dict | None = None) -> CruiseCase:
+           pi_min: float = CRUISE_PI_MIN, case: dict | None = None, dp_stages: int | None = None,
+           dp_speed_step_mps: float = 0.25) -> CruiseCase:
     """The paper's cruise (8,000 km at 10,000 m, 240 m/s to 180 m/s) at an initial weight (kN)
-    arriving after arrival_time_h (h)."""
+    arriving after arrival_time_h (h). With dp_stages, also the dynamic program over speed
+    (dp_stages equal stages, speeds 175 to 250 m/s in steps of dp_speed_step_mps)."""
     ac = _polar_jet(aircraft)
     c = dict(CRUISE_CASE, **(case or {}))
     w = _positive("weight_kn", weight_kn) * 1000.0
@@ -192,8 +198,18 @@ def cruise(weight_kn: float, arrival_time_h: float, *, aircraft=None, pi_max: fl
     oprof, o = _arrays()
     n2, st, msg = _api.procedure_cruise_optimum(*args, oprof, o)
     check_status(st, msg)
+    dp_fuel = dp_ci = None
+    if dp_stages is not None:
+        if int(dp_stages) < 2:
+            raise FlightInputError(f"dp_stages: {dp_stages!r} must be 2 or more")
+        dprof, d = np.zeros((0, _NCOL), order="F"), np.zeros(_NRES)
+        lo = min(175.0, c["v_f_mps"])
+        _, st, msg = _api.procedure_cruise_dp(*args, int(dp_stages), lo, max(250.0, c["v_i_mps"]),
+                                              float(dp_speed_step_mps), dprof, d)
+        check_status(st, msg)
+        dp_fuel, dp_ci = float(d[0]), float(d[1])
     return CruiseCase(float(weight_kn), float(arrival_time_h), float(r[4]), float(r[3]), float(r[0]), float(o[0]),
-                      float(o[3]), (float(o[8]), float(o[9])), _profile(prof, n), _profile(oprof, n2))
+                      float(o[3]), (float(o[8]), float(o[9])), _profile(prof, n), _profile(oprof, n2), dp_fuel, dp_ci)
 
 
 @dataclass(frozen=True)

@@ -267,11 +267,15 @@ def procedures_report(kind: str, cases: list) -> str:
     elif kind == "cruise":
         lines = ["CONSTANT-MACH CRUISE AGAINST THE MINIMUM-FUEL CRUISE, FIXED ARRIVAL TIME (Franco et al. 4.2)",
                  "  8,000 km at 10,000 m, 240 m/s to 180 m/s, ISA",
-                 "  W_i kN  t_f h    M_cr  V_cr m/s   FUEL kg | OPT FUEL kg  k m/s | dFUEL kg"]
+                 "  W_i kN  t_f h    M_cr  V_cr m/s   FUEL kg | OPT FUEL kg  k m/s | dFUEL kg"
+                 + ("" if not cases or cases[0].dp_fuel_kg is None else " | DP FUEL kg  CI kg/s")]
         for c in cases:
-            lines.append(f"  {c.weight_kn:6.0f} {c.arrival_time_h:6.2f} {c.mach:7.4f} {c.cruise_speed_mps:9.3f}"
-                         f" {c.fuel_kg:9.2f} | {c.optimal_fuel_kg:11.2f} {c.optimal_k_mps:6.1f} |"
-                         f" {c.fuel_kg - c.optimal_fuel_kg:8.2f}")
+            line = (f"  {c.weight_kn:6.0f} {c.arrival_time_h:6.2f} {c.mach:7.4f} {c.cruise_speed_mps:9.3f}"
+                    f" {c.fuel_kg:9.2f} | {c.optimal_fuel_kg:11.2f} {c.optimal_k_mps:6.1f} |"
+                    f" {c.fuel_kg - c.optimal_fuel_kg:8.2f}")
+            if c.dp_fuel_kg is not None:
+                line += f" | {c.dp_fuel_kg:10.2f} {c.dp_cost_index_kg_s:7.4f}"
+            lines.append(line)
     else:
         lines = ["OPTIMIZED CONSTANT-CAS DESCENT AGAINST THE ENERGY-STATE MAXIMUM-RANGE DESCENT (Franco et al. 4.3)",
                  "  M 0.80 at 33,000 ft to 210 kt CAS at 9,000 ft, zero thrust, ISA",
