@@ -183,6 +183,37 @@ def test_descent_energy_state_matches_scipy():
     assert np.all(np.diff(hs) >= -1.0) and c.optimal_monotone, "h*(E) must rise with E"
 
 
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+def test_climb_energy_state_matches_scipy():
+    """dm/dE = -c T m g / ((T - D) V) at the h* of least such cost in [h_i, h_f] (bounded Brent),
+    integrated in E by solve_ivp; the core's fuel, time and range to 0.05 kg, 0.05 s, 5 m."""
+    c = procedures.climb(1700.0)
+    h_i, h_f = 10000 * FT, 33000 * FT
+    e_i = h_i + v_cas(250 * KT, h_i) ** 2 / (2 * G)
+    e_f = h_f + v_mach(0.80, h_f) ** 2 / (2 * G)
+
+    def cost(h, e, m):
+        v = np.sqrt(max(2 * G * (e - h), 1.0))
+        T, D = tmax(h, v), drag(h, v, m)
+        return np.inf if not T > D else sfc(h, v) * T * m * G / ((T - D) * v)
+
+    def rhs(e, y):
+        m = y[1]
+        top = min(h_f, e - 40.0 ** 2 / (2 * G))
+        r = minimize_scalar(cost, bounds=(h_i, top), args=(e, m), method="bounded", options={"xatol": 1e-3})
+        h = min([h_i, r.x, top], key=lambda hh: cost(hh, e, m))
+        v = np.sqrt(2 * G * (e - h))
+        T, D = tmax(h, v), drag(h, v, m)
+        dt = m * G / ((T - D) * v)
+        return [dt, -sfc(h, v) * T * dt, v * dt]
+    y = solve_ivp(rhs, [e_i, e_f], [0.0, 1700e3 / G, 0.0], method="RK45", rtol=1e-8, atol=1e-6,
+                  max_step=50.0).y[:, -1]
+    fuel = 1700e3 / G - y[1]
+    assert c.optimal_fuel_kg == pytest.approx(fuel, abs=0.05), f"core {c.optimal_fuel_kg:.4f} kg, scipy {fuel:.3f} kg"
+    assert c.optimal_time_s == pytest.approx(y[0], abs=0.05), f"core {c.optimal_time_s:.3f} s, scipy {y[0]:.3f} s"
+    assert c.optimal_range_m == pytest.approx(y[2], abs=5.0), f"core {c.optimal_range_m:.1f} m, scipy {y[2]:.1f} m"
+
+
 # ---- the paper's claims (Section 5) -----------------------------------------------------------
 
 @pytest.fixture(scope="module")
@@ -288,3 +319,20 @@ def test_cruise_dynamic_program_converges_to_the_singular_arc():
     assert 0.0 < d200 < 30.0, f"200 stages: the DP {d200:.2f} kg above the arc"
     assert 0.0 < d400 < 0.6 * d200, f"400 stages: {d400:.2f} kg above the arc (200 stages: {d200:.2f} kg)"
     assert abs(2 * d400 - d200) < 3.0, f"extrapolated to zero stage length: {2 * d400 - d200:.2f} kg"
+
+
+def test_procedures_in_two_threads_match_sequential():
+    from concurrent.futures import ThreadPoolExecutor
+
+    weights = (1100.0, 1300.0)
+    alone = [procedures.descent(w).range_m for w in weights]
+    with ThreadPoolExecutor(2) as pool:
+        both = list(pool.map(lambda w: procedures.descent(w).range_m, weights))
+    assert both == alone
+
+
+def test_cli_plot(tmp_path, capsys):
+    out = tmp_path / "descent.png"
+    assert cli_main(["procedures", "descent", "--weight-kn", "1100", "1300", "--plot", str(out)]) == 0
+    assert out.stat().st_size > 10000
+    assert "CONSTANT-CAS DESCENT" in capsys.readouterr().out
