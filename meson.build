@@ -17,7 +17,9 @@ np_inc = include_directories(incdir_numpy, incdir_f2py)
 
 # The core never traps on floating-point exceptions (and gfortran's -ffpe-trap has no effect
 # in an extension module): saying so lets the dynamic program's masked loops vectorise.
-fortran_args = fc.get_supported_arguments('-fno-trapping-math')
+# -frecursive keeps every local array on the stack (never gfortran's implicit static storage),
+# so that plans may run in several threads at once with the GIL released.
+fortran_args = fc.get_supported_arguments('-fno-trapping-math', '-frecursive')
 if get_option('buildtype') == 'debug'
   # -fcheck=all alone trips on the wrapper's recursion guard (build-facts.md)
   fortran_args += fc.get_supported_arguments('-fcheck=all,no-recursion', '-Wall', '-Wextra',

@@ -5,10 +5,36 @@ meson calls this helper with its own interpreter:
 
     python generate_wrappers.py f90wrap OUTDIR KIND_MAP SOURCE...
     python generate_wrappers.py f2py OUTDIR KIND_MAP WRAPPER...
+
+After f90wrap, every wrapper routine gets f2py's `threadsafe` directive, so that the call into
+Fortran runs between Py_BEGIN_ALLOW_THREADS and Py_END_ALLOW_THREADS: the GIL is released for
+the duration of a plan (docs/architecture.md, "The GIL"). That is safe because the facade
+only reads and writes the numpy buffers f2py has already checked and made contiguous, and the
+core keeps no state between calls (no SAVE, no module variables; -frecursive in meson.build).
 """
 
 import os
+import re
 import sys
+
+THREADSAFE = "    !f2py threadsafe\n"
+
+
+def mark_threadsafe(path):
+    """Add `!f2py threadsafe` after the first `use` line of every wrapper subroutine."""
+    with open(path) as f:
+        lines = f.readlines()
+    out, inside = [], False
+    for line in lines:
+        out.append(line)
+        if re.match(r"\s*subroutine\s+f90wrap_", line, re.I):
+            inside = True
+        elif inside and re.match(r"\s*use\s+", line, re.I):
+            out.append(THREADSAFE)
+            inside = False
+    with open(path, "w") as f:
+        f.writelines(out)
+    return sum(1 for line in out if line == THREADSAFE)
 
 
 def main(argv):
@@ -22,7 +48,13 @@ def main(argv):
 
         sys.argv = ["f90wrap", "-m", "_wrapped", "--f90-mod-name", "fuelplan._core",
                     "-k", kind_map, *sources]
-        return f90wrap_main.main() or 0
+        rc = f90wrap_main.main() or 0
+        if rc == 0:
+            for name in os.listdir("."):
+                if name.startswith("f90wrap_") and name.endswith(".f90"):
+                    if mark_threadsafe(name) == 0:
+                        raise SystemExit(f"{name}: no wrapper routine marked threadsafe")
+        return rc
     if tool == "f2py":
         from f90wrap.scripts import f2py_f90wrap
 
