@@ -35,11 +35,14 @@ core_sources = files(
   'fortran/fuel_burn.f90',
   'fortran/weather.f90',
   'fortran/matrix.f90',
+  'fortran/problem.f90',
   'fortran/dynamic_program.f90',
+  'fortran/path.f90',
   'fortran/ridge.f90',
   'fortran/route_weather.f90',
   'fortran/restricted_move.f90',
   'fortran/flight.f90',
+  'fortran/planner.f90',
   'fortran/api.f90',
 )
 # Only the facade is seen by f90wrap.

@@ -2,7 +2,9 @@
 !> indexed by the named parameters below. Python fills the array from an aircraft file;
 !> the core keeps no copy of it (no module state).
 module fp_aircraft
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_AIRCRAFT, set_error
   implicit none
   private
 
@@ -31,7 +33,7 @@ module fp_aircraft
   integer, parameter, public :: PHASE_CLIMB = 2
   integer, parameter, public :: PHASE_CRUISE = 3
 
-  public :: constant_name, constant_required, engine_valid
+  public :: constant_name, constant_required, engine_valid, check_constants
 
 contains
 
@@ -101,4 +103,50 @@ contains
     engine_valid = engine == ENGINE_TURBOJET .or. engine == ENGINE_TURBOPROP &
       .or. engine == ENGINE_PISTON
   end function engine_valid
+
+  !> Check an aircraft's constants: the size of AC, finite values, and the physical signs.
+  subroutine check_constants(engine, ac, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    status = FP_OK
+    message = ''
+    if (.not. engine_valid(engine)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: unknown engine form code')
+      return
+    end if
+    if (size(ac) /= NAC) then
+      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size')
+      return
+    end if
+    do i = 1, NAC
+      if (.not. ieee_is_finite(ac(i))) then
+        call set_error(status, message, FP_ERR_AIRCRAFT, trim(constant_name(i))//': not a finite number')
+        return
+      end if
+    end do
+    call positive(IX_SW)
+    if (status /= FP_OK) return
+    call positive(IX_VNE)
+    if (status /= FP_OK) return
+    call positive(IX_VS)
+    if (status /= FP_OK) return
+    call positive(IX_OEW)
+    if (status /= FP_OK) return
+    if (ac(IX_VS) >= ac(IX_VNE)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'VS: stall speed not below VNE')
+    else if (ac(IX_MTOW) <= ac(IX_OEW)) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'MTOW: not above OEW')
+    else if (ac(IX_WFIDLE) < 0.0_dp) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'WFIDLE: negative idle fuel flow')
+    end if
+  contains
+    subroutine positive(ix)
+      integer, intent(in) :: ix
+      if (ac(ix) <= 0.0_dp) call set_error(status, message, FP_ERR_AIRCRAFT, &
+        trim(constant_name(ix))//': must be positive')
+    end subroutine positive
+  end subroutine check_constants
 end module fp_aircraft

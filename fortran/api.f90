@@ -1,30 +1,30 @@
-!> The facade wrapped for Python by f90wrap: plain arrays and scalars in, preallocated
-!> arrays, a status code and a message out. Every size is checked here, since f2py does not.
+!> The facade wrapped for Python by f90wrap, and nothing else: plain arrays and scalars in,
+!> preallocated arrays, a status code and a message out. Every size is checked here, since
+!> f2py does not; every value is checked by the module that owns it (fp_aircraft,
+!> fp_fuel_burn, fp_flight, fp_ridge, fp_restricted_move, fp_path), and the planners are
+!> fp_planner's. A flight's scalars come as one options array indexed by fp_flight's OPT_*
+!> (names from flight_option_name), so that new inputs extend the array, not the signatures.
+!> Each wrapper is marked f2py `threadsafe` (tools/generate_wrappers.py): the GIL is released
+!> while the core runs, which keeps no state between calls.
 module fuelplan_api
-  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-  use fp_kinds, only: dp, W_UNREACHABLE
-  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_AIRCRAFT, FP_ERR_INFEASIBLE, &
-    set_error
-  use fp_aircraft, only: NAC, constant_name, constant_required, engine_valid, IX_SW, IX_MTOW, &
-    IX_OEW, IX_VNE, IX_VS, IX_WFIDLE, PHASE_TAKEOFF, PHASE_CRUISE
+  use fp_kinds, only: dp, ABSOLUTE_ZERO_F
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_LAST, set_error, status_name
+  use fp_aircraft, only: NAC, constant_name, constant_required, check_constants, PHASE_TAKEOFF, PHASE_CRUISE
   use fp_atmosphere, only: isa_density, density_a14, pressure_altitude_step5
-  use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow
-  use fp_dynamic_program, only: problem, i8, run_dynamic_program, optimum_path, path_burn, &
-    node_conditions, infeasibility_message, NCUT
-  use fp_flight, only: build_problem
-  use fp_ridge, only: NRIDGE, check_ridge, trip_constants, fit_ridge
-  use fp_route_weather, only: weather_problem
-  use fp_restricted_move, only: plane_move_count, diagonal_distances, plane_nodes, &
-    run_restricted_move, restricted_path
-  use, intrinsic :: ieee_arithmetic, only: ieee_is_nan
+  use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow, check_segments
+  use fp_problem, only: i8
+  use fp_flight, only: NOPT, option_name
+  use fp_ridge, only: NRIDGE, fit_ridge
+  use fp_planner, only: plan_section_4, plan_section_7, check_move_model
   implicit none
   private
 
   ! i8 is public so that the generated wrapper, which uses this module whole, sees the kind.
   public :: i8
   public :: aircraft_size, aircraft_constant_name, aircraft_constant_required, check_aircraft, &
+    status_last, status_code_name, flight_option_count, flight_option_name, &
     fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, &
-    restricted_move_plan, ridge_constants_fit
+    restricted_move_plan, ridge_constants_fit, move_model_check
 
 contains
 
@@ -46,51 +46,38 @@ contains
     aircraft_constant_required = merge(1, 0, constant_required(engine, idx))
   end function aircraft_constant_required
 
-  !> Check an aircraft's constants: the size of AC, finite values, and the physical signs.
+  !> Check an aircraft's constants (fp_aircraft's check_constants).
   subroutine check_aircraft(engine, ac, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    integer :: i
-    status = FP_OK
-    message = ''
-    if (.not. engine_valid(engine)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: unknown engine form code')
-      return
-    end if
-    if (size(ac) /= NAC) then
-      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size')
-      return
-    end if
-    do i = 1, NAC
-      if (.not. ieee_is_finite(ac(i))) then
-        call set_error(status, message, FP_ERR_AIRCRAFT, trim(constant_name(i))//': not a finite number')
-        return
-      end if
-    end do
-    call positive(IX_SW)
-    if (status /= FP_OK) return
-    call positive(IX_VNE)
-    if (status /= FP_OK) return
-    call positive(IX_VS)
-    if (status /= FP_OK) return
-    call positive(IX_OEW)
-    if (status /= FP_OK) return
-    if (ac(IX_VS) >= ac(IX_VNE)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'VS: stall speed not below VNE')
-    else if (ac(IX_MTOW) <= ac(IX_OEW)) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'MTOW: not above OEW')
-    else if (ac(IX_WFIDLE) < 0.0_dp) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'WFIDLE: negative idle fuel flow')
-    end if
-  contains
-    subroutine positive(ix)
-      integer, intent(in) :: ix
-      if (ac(ix) <= 0.0_dp) call set_error(status, message, FP_ERR_AIRCRAFT, &
-        trim(constant_name(ix))//': must be positive')
-    end subroutine positive
+    call check_constants(engine, ac, status, message)
   end subroutine check_aircraft
+
+  !> The highest status code (fp_status); the codes are 0..status_last().
+  integer function status_last()
+    status_last = FP_LAST
+  end function status_last
+
+  !> The name of status code `code` (FP_OK, FP_ERR_...), blank outside 0..status_last().
+  subroutine status_code_name(code, name)
+    integer, intent(in) :: code
+    character(len=32), intent(out) :: name
+    name = status_name(code)
+  end subroutine status_code_name
+
+  !> NOPT, the length of a flight's options array (fp_flight).
+  integer function flight_option_count()
+    flight_option_count = NOPT
+  end function flight_option_count
+
+  !> The name of option idx (1..NOPT), blank outside.
+  subroutine flight_option_name(idx, name)
+    integer, intent(in) :: idx
+    character(len=32), intent(out) :: name
+    name = option_name(idx)
+  end subroutine flight_option_name
 
   !> Section 2.2 / Appendix A: the fuel burn (lb) of each segment i, from its end altitudes
   !> h1, h2 (ft), end true airspeeds v1, v2 (kt), time t (s), weight w (lb) and mean density
@@ -109,39 +96,14 @@ contains
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
     real(dp) :: r1, r2
-    integer :: i, n
-    call check_aircraft(engine, ac, status, message)
+    integer :: i
+    call check_constants(engine, ac, status, message)
     if (status /= FP_OK) return
-    n = size(burn)
-    if (any([size(h1), size(h2), size(v1), size(v2), size(t), size(w), size(rho)] /= n)) then
-      call set_error(status, message, FP_ERR_SIZE, 'segments: arrays of different sizes')
-      return
-    end if
-    if (.not. ieee_is_finite(flap) .or. flap < 0.0_dp) then
-      call set_error(status, message, FP_ERR_VALUE, 'flap: must be a finite angle >= 0 deg')
-      return
-    end if
-    if (.not. (fps_per_kt > 0.0_dp .and. ke_fps_per_kt > 0.0_dp .and. ke_g > 0.0_dp)) then
-      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt, ke_fps_per_kt, ke_g: must be positive')
-      return
-    end if
-    do i = 1, n
-      if (.not. (ieee_is_finite(h1(i)) .and. ieee_is_finite(h2(i)))) then
-        call set_error(status, message, FP_ERR_VALUE, 'altitude: not a finite number')
-      else if (.not. (v1(i) > 0.0_dp .and. v2(i) > 0.0_dp .and. ieee_is_finite(v1(i) + v2(i)))) then
-        call set_error(status, message, FP_ERR_VALUE, 'velocity: must be a positive finite speed')
-      else if (.not. (t(i) > 0.0_dp .and. ieee_is_finite(t(i)))) then
-        call set_error(status, message, FP_ERR_VALUE, 'time: must be a positive finite time')
-      else if (.not. (w(i) > 0.0_dp .and. ieee_is_finite(w(i)))) then
-        call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive finite weight')
-      else if (.not. (rho(i) > 0.0_dp .and. ieee_is_finite(rho(i)))) then
-        call set_error(status, message, FP_ERR_VALUE, 'density: must be a positive finite density')
-      end if
-      if (status /= FP_OK) return
-    end do
+    call check_segments(h1, h2, v1, v2, t, w, rho, burn, flap, fps_per_kt, ke_fps_per_kt, ke_g, status, message)
+    if (status /= FP_OK) return
     r1 = drag_multiplier_r1(flap, gear_down /= 0, ac)
     r2 = drag_multiplier_r2(flap, ac)
-    do i = 1, n
+    do i = 1, size(burn)
       burn(i) = segment_burn(engine, h1(i), h2(i), v1(i), v2(i), t(i), w(i), rho(i), r1, r2, ac, fps_per_kt, &
         ke_fps_per_kt, ke_g)
     end do
@@ -198,7 +160,7 @@ contains
     if (status == FP_OK) call same_size(size(hp), size(rho), status, message)
     if (status /= FP_OK) return
     do i = 1, size(rho)
-      if (.not. (temp_f(i) > -459.67_dp)) then
+      if (.not. (temp_f(i) > ABSOLUTE_ZERO_F)) then
         call set_error(status, message, FP_ERR_VALUE, 'temperature: not above absolute zero')
         return
       end if
@@ -229,28 +191,26 @@ contains
     if (n_in /= n_out) call set_error(status, message, FP_ERR_SIZE, 'arrays: input and output sizes differ')
   end subroutine same_size
 
-  !> Sections 3 to 5 in one call: check the flight, build the matrix (4.2), run the dynamic
-  !> program (4.3 steps 1-3), take the optimum path (step 4) and its pressure altitudes
-  !> (step 5), burn it forward from W(1,1,1) (E.1.3 item 11), and fly the updated path of
-  !> Section 5 (E.1.3 item 12): upd_h, upd_v, upd_w hold the user's density altitude, speed
-  !> and weight at a node, NaN where none is given (upd_w(1) is a new departure weight).
-  !> mode: 1 the 1982 program, 2 the report's text. Arrays are allocated by the caller:
-  !> alt_nodes(M), vel_nodes(N), dist_nodes(P), w/iop/iflag(M,N,P), path arrays (P), segment
-  !> arrays (P-1). mtow_exceeded is 1 when W(1,1,1) is above MTOW (E.1.3 item 9).
-  subroutine plan(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, &
-      alt_given, alt_nodes, vel_given, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, climb_gradient, two_percent, upd_h, upd_v, upd_w, &
-      dist_nodes, w, iop, iflag, ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, &
-      path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, &
-      mtow_exceeded, status, message)
-    integer, intent(in) :: engine, mode, alt_given, vel_given
-    real(dp), intent(in) :: ac(:)
-    real(dp), intent(in) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight
+  !> Sections 3 to 5 in one call (fp_planner's plan_section_4): check the flight, build the
+  !> matrix (4.2), run the dynamic program (4.3 steps 1-3), take the optimum path (step 4) and
+  !> its pressure altitudes (step 5), burn it forward from W(1,1,1) (E.1.3 item 11), and fly the
+  !> updated path of Section 5 (E.1.3 item 12). opt(NOPT): the flight's scalars by fp_flight's
+  !> OPT_* (names: flight_option_name). alt_nodes (M) and vel_nodes (N) are read when the
+  !> options altitude_given / velocity_given are 1, else filled. upd_h, upd_v, upd_w (P) hold
+  !> the user's density altitude, speed and weight at a node, NaN where none is given (upd_w(1)
+  !> is a new departure weight). Out, allocated by the caller: dist_nodes (P); w, iop, iflag
+  !> (M,N,P); the path arrays (P); the segment arrays (P-1); mtow_exceeded is 1 when W(1,1,1)
+  !> is above MTOW (E.1.3 item 9).
+  subroutine plan(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
+      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
+      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), opt(:)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
     real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
     integer, intent(in) :: wx_count(:)
     real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
-    real(dp), intent(in) :: climb_gradient, two_percent
     real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
     real(dp), intent(inout) :: dist_nodes(:)
     real(dp), intent(inout) :: w(:, :, :)
@@ -262,19 +222,22 @@ contains
     integer, intent(out) :: n2pct, mtow_exceeded
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    type(problem) :: pb
-    integer :: m, n, p, k
-    real(dp) :: wset(size(dist_nodes))
-    integer, allocatable :: cuts(:, :)
+    integer :: m, n, p
 
     evals = 0
     n2pct = 0
     mtow_exceeded = 0
-    call check_aircraft(engine, ac, status, message)
-    if (status /= FP_OK) return
+    status = FP_OK
+    message = ''
     m = size(alt_nodes)
     n = size(vel_nodes)
     p = size(dist_nodes)
+    if (size(ac) /= NAC) then
+      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size'); return
+    end if
+    if (size(opt) /= NOPT) then
+      call set_error(status, message, FP_ERR_SIZE, 'options: wrong array size'); return
+    end if
     if (any(shape(w) /= [m, n, p]) .or. any(shape(iop) /= [m, n, p]) .or. any(shape(iflag) /= [m, n, p])) then
       call set_error(status, message, FP_ERR_SIZE, 'W, IOP, IFLAG: must be M x N x P'); return
     end if
@@ -286,81 +249,32 @@ contains
     if (any([size(seg_burn), size(seg_time), size(upd_burn), size(upd_time)] /= p - 1)) then
       call set_error(status, message, FP_ERR_SIZE, 'segment arrays: must have P - 1 elements'); return
     end if
-    call build_problem(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, &
-      alt_given, alt_nodes, vel_given, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, climb_gradient, two_percent, dist_nodes, pb, status, message)
-    if (status /= FP_OK) return
-
-    allocate (cuts(NCUT, p))
-    call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, .false., cuts)
-    if (w(1, 1, 1) > W_UNREACHABLE) then
-      ! Run again, counting which constraints cut the paths, for the message.
-      call run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, .true., cuts)
-      status = FP_ERR_INFEASIBLE
-      call infeasibility_message(pb, w, cuts, message)
-      return
-    end if
-    call optimum_path(pb, iop, ipath, jpath)
-    do k = 1, p
-      path_h(k) = pb%h(ipath(k), k)
-      path_v(k) = pb%v(jpath(k), k)
-    end do
-    call pressure_altitudes(pb, path_h, path_hp)
-    wset = -1.0_dp
-    call path_burn(pb, path_h, path_v, w(1, 1, 1), wset, seg_burn, path_weight, seg_time, status, message)
-    if (status /= FP_OK) return
-    if (w(1, 1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
-
-    ! Section 5: the updated path.
-    if (.not. (ieee_is_nan(upd_h(1)) .and. ieee_is_nan(upd_v(1)))) then
-      call set_error(status, message, FP_ERR_VALUE, &
-        'updates: only the weight can be changed at the departure point (Section 5, step 3)'); return
-    end if
-    upd_path_h = path_h
-    upd_path_v = path_v
-    do k = 1, p
-      if (.not. ieee_is_nan(upd_h(k))) upd_path_h(k) = upd_h(k)
-      if (.not. ieee_is_nan(upd_v(k))) upd_path_v(k) = upd_v(k)
-      wset(k) = -1.0_dp
-      if (.not. ieee_is_nan(upd_w(k))) wset(k) = upd_w(k)
-    end do
-    do k = 1, p
-      if (.not. (ieee_is_finite(upd_path_h(k)) .and. ieee_is_finite(upd_path_v(k)) .and. upd_path_v(k) > 0.0_dp)) then
-        write (message, '(a,i0,a)') 'updates: node ', k, ': altitude and velocity must be finite, velocity positive'
-        status = FP_ERR_VALUE; return
-      end if
-      if (.not. ieee_is_nan(upd_w(k)) .and. .not. (upd_w(k) > 0.0_dp .and. ieee_is_finite(upd_w(k)))) then
-        write (message, '(a,i0,a)') 'updates: node ', k, ': weight must be a positive finite number'
-        status = FP_ERR_VALUE; return
-      end if
-    end do
-    call pressure_altitudes(pb, upd_path_h, upd_hp)
-    call path_burn(pb, upd_path_h, upd_path_v, w(1, 1, 1), wset, upd_burn, upd_weight, upd_time, status, message)
+    call plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
+      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
+      ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
+      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
   end subroutine plan
 
-  !> Section 7 (Figure 7-2, 7.3): the restricted-move planner. The flight's inputs are those
-  !> of `plan` and are checked by the same build_problem (the Section 4 matrix it builds is not
-  !> used; altitude and velocity nodes are spread, alt_given = vel_given = 0). ridge holds the
-  !> aircraft's constants for its reference trip (fp_ridge layout); they are scaled to this
-  !> trip (its last waypoint) and to the plane, nk x np, the shape of node_h. constrained = 1
-  !> applies Section 4.3's constraints (maximum fuel flow, smoothness, climb gradient).
-  !> Out: node_h, node_v (nk,np), the density altitude and TAS of every node; id_dist(q), the
-  !> distance of each diagonal, q = nk + np - 1; w (nk,np), the weights; move (nk,np), 1 for
-  !> the I_k move, 2 for the I_p move; kpath, ppath (q), the optimum path; path_h, path_v,
-  !> path_hp (q), its density altitude, TAS and pressure altitude; seg_burn, seg_time (q-1),
-  !> its burns forward from W(1,1) (E.1.3 item 11); path_weight (q); moves, the plane's move
-  !> count; evals, the fuel-burn calculations made; ridge_trip, the constants used.
-  subroutine restricted_move_plan(engine, ac, ridge, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, &
-      landing_weight, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, &
-      constrained, climb_gradient, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
+  !> Section 7 (Figure 7-2, 7.3): the restricted-move planner (fp_planner's plan_section_7).
+  !> The flight's options are those of `plan` and are checked by the same build_problem (the
+  !> Section 4 matrix it builds is not used; altitude and velocity nodes are spread). ridge
+  !> holds the aircraft's constants for its reference trip (fp_ridge layout); they are scaled
+  !> to this trip (its last waypoint) and to the plane, nk x np, the shape of node_h. The option
+  !> constrained = 1 applies Section 4.3's constraints (maximum fuel flow, smoothness, climb
+  !> gradient). Out: node_h, node_v (nk,np), the density altitude and TAS of every node;
+  !> id_dist(q), the distance of each diagonal, q = nk + np - 1; w (nk,np), the weights; move
+  !> (nk,np), 1 for the I_k move, 2 for the I_p move; kpath, ppath (q), the optimum path;
+  !> path_h, path_v, path_hp (q), its density altitude, TAS and pressure altitude; seg_burn,
+  !> seg_time (q-1), its burns forward from W(1,1) (E.1.3 item 11); path_weight (q); moves, the
+  !> plane's move count; evals, the fuel-burn calculations made; ridge_trip, the constants used.
+  subroutine restricted_move_plan(engine, ac, ridge, opt, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
       path_hp, seg_burn, seg_time, path_weight, ridge_trip, moves, evals, mtow_exceeded, status, message)
-    integer, intent(in) :: engine, mode, constrained
-    real(dp), intent(in) :: ac(:), ridge(:)
-    real(dp), intent(in) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), ridge(:), opt(:)
     real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
     integer, intent(in) :: wx_count(:)
     real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
-    real(dp), intent(in) :: climb_gradient
     real(dp), intent(inout) :: node_h(:, :), node_v(:, :), id_dist(:), w(:, :)
     integer, intent(inout) :: move(:, :), kpath(:), ppath(:)
     real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
@@ -369,23 +283,24 @@ contains
     integer(i8), intent(out) :: evals
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    type(problem) :: pb4, pb
-    integer :: nk, np, q, k
-    real(dp) :: alt2(2), vel2(2), trip, wset(size(id_dist))
-    real(dp), allocatable :: d4(:)
+    integer :: nk, np, q
 
     moves = 0
     evals = 0
     mtow_exceeded = 0
-    call check_aircraft(engine, ac, status, message)
-    if (status /= FP_OK) return
-    call check_ridge(ridge, status, message)
-    if (status /= FP_OK) return
+    status = FP_OK
+    message = ''
     nk = size(node_h, 1)
     np = size(node_h, 2)
     q = nk + np - 1
-    if (nk < 2 .or. np < 2 .or. nk > 99 .or. np > 99) then
-      call set_error(status, message, FP_ERR_VALUE, 'plane: I_k and I_p must each run over 2 to 99 nodes'); return
+    if (size(ac) /= NAC) then
+      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size'); return
+    end if
+    if (size(ridge) /= NRIDGE) then
+      call set_error(status, message, FP_ERR_SIZE, 'ridge constants: wrong array size'); return
+    end if
+    if (size(opt) /= NOPT) then
+      call set_error(status, message, FP_ERR_SIZE, 'options: wrong array size'); return
     end if
     if (any(shape(node_v) /= [nk, np]) .or. any(shape(w) /= [nk, np]) .or. any(shape(move) /= [nk, np])) then
       call set_error(status, message, FP_ERR_SIZE, 'plane arrays: must all be nk x np'); return
@@ -397,42 +312,9 @@ contains
     if (any([size(seg_burn), size(seg_time)] /= q - 1) .or. size(ridge_trip) /= NRIDGE) then
       call set_error(status, message, FP_ERR_SIZE, 'segment arrays: must have nk + np - 2 elements'); return
     end if
-
-    ! The same checks of the flight as the Section 4 planner.
-    allocate (d4(max(q, size(wp_dist))))
-    call build_problem(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, &
-      0, alt2, 0, vel2, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, &
-      climb_gradient, 0.0_dp, d4, pb4, status, message)
-    if (status /= FP_OK) return
-
-    trip = wp_dist(size(wp_dist))
-    call diagonal_distances(trip, id_dist)
-    call weather_problem(engine, ac, mode, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, wx_dir, &
-      wx_speed, wx_temp, id_dist, pb, status, message)
-    if (status /= FP_OK) return
-    call trip_constants(ridge, ceiling, trip, nk, np, ridge_trip)
-    call plane_nodes(ridge_trip, trip, id_dist, dep_alt, dep_vel, arr_alt, arr_vel, node_h, node_v)
-    moves = plane_move_count(nk, np)
-    call run_restricted_move(pb, node_h, node_v, landing_weight, constrained /= 0, climb_gradient, w, move, evals)
-    if (w(1, 1) > W_UNREACHABLE) then
-      if (constrained /= 0) then
-        call set_error(status, message, FP_ERR_INFEASIBLE, 'no restricted-move path satisfies the constraints ' &
-          //'of Section 4.3 (maximum fuel flow, climb gradient, smoothness)')
-      else
-        call set_error(status, message, FP_ERR_INFEASIBLE, 'no restricted-move path has a positive ground speed')
-      end if
-      return
-    end if
-    call restricted_path(move, kpath, ppath)
-    do k = 1, q
-      path_h(k) = node_h(kpath(k), ppath(k))
-      path_v(k) = node_v(kpath(k), ppath(k))
-    end do
-    call pressure_altitudes(pb, path_h, path_hp)
-    wset = -1.0_dp
-    call path_burn(pb, path_h, path_v, w(1, 1), wset, seg_burn, path_weight, seg_time, status, message)
-    if (status /= FP_OK) return
-    if (w(1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
+    call plan_section_7(engine, ac, ridge, opt, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, &
+      wx_dir, wx_speed, wx_temp, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
+      path_hp, seg_burn, seg_time, path_weight, ridge_trip, moves, evals, mtow_exceeded, status, message)
   end subroutine restricted_move_plan
 
   !> E.3.2 as a tool (fp_ridge's fit_ridge): the ridge constants of an aircraft from a
@@ -459,16 +341,37 @@ contains
     ridge = rc
   end subroutine ridge_constants_fit
 
-  !> Section 4.3 step 5 along a path of density altitudes.
-  pure subroutine pressure_altitudes(pb, h, hp)
-    type(problem), intent(in) :: pb
-    real(dp), intent(in) :: h(:)
-    real(dp), intent(out) :: hp(:)
-    integer :: k
-    real(dp) :: temp, rho
-    complex(dp) :: hwo, hwi
-    do k = 1, size(h)
-      call node_conditions(pb, k, h(k), temp, hp(k), rho, hwo, hwi)
-    end do
-  end subroutine pressure_altitudes
+  !> The check of issue 16: the dynamic program's optimised loop against the move model on
+  !> every move of a flight (fp_planner's check_move_model; inputs as `plan`'s). compared, the
+  !> moves with a positive ground speed in both; mismatched_ok, the moves where only one of
+  !> them has one; max_burn_diff (lb), max_burn_rel and max_time_diff (s), the largest
+  !> differences of the burn and the time.
+  subroutine move_model_check(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
+      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
+      max_burn_rel, max_time_diff, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), opt(:)
+    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(inout) :: dist_nodes(:)
+    integer(i8), intent(out) :: compared, mismatched_ok
+    real(dp), intent(out) :: max_burn_diff, max_burn_rel, max_time_diff
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    compared = 0
+    mismatched_ok = 0
+    max_burn_diff = 0.0_dp
+    max_burn_rel = 0.0_dp
+    max_time_diff = 0.0_dp
+    status = FP_OK
+    message = ''
+    if (size(ac) /= NAC .or. size(opt) /= NOPT) then
+      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants, options: wrong array size'); return
+    end if
+    call check_move_model(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
+      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
+      max_burn_rel, max_time_diff, status, message)
+  end subroutine move_model_check
 end module fuelplan_api

@@ -2,13 +2,13 @@
 !> dynamic program solves (nodes, weather at every node, courses).
 module fp_flight
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
-  use fp_kinds, only: dp
+  use fp_kinds, only: dp, ABSOLUTE_ZERO_F
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
     FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
   use fp_weather, only: NCOEF, fit_waypoints, interpolate_coefficients
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
-  use fp_dynamic_program, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode
+  use fp_problem, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode
   implicit none
   private
 
@@ -17,29 +17,70 @@ module fp_flight
   integer, parameter, public :: MAX_ALTITUDE_NODES = 999
   integer, parameter, public :: MAX_DISTANCE_NODES = 9999
 
-  public :: build_problem
+  !> The flight's scalars cross the facade as one array, opt(NOPT), indexed by these names;
+  !> Python asks the core for them (option_name), as it does for the aircraft constants. A
+  !> later input (a cost index, a fixed arrival time, ...) is a new index here, appended
+  !> before NOPT, and a new name in option_name: the facade's signature does not change.
+  integer, parameter, public :: OPT_MODE = 1                !< 1 the 1982 program, 2 the report
+  integer, parameter, public :: OPT_CEILING = 2             !< service ceiling, ft
+  integer, parameter, public :: OPT_DEP_ALT = 3             !< departure density altitude, ft
+  integer, parameter, public :: OPT_DEP_VEL = 4             !< departure TAS, kt
+  integer, parameter, public :: OPT_ARR_ALT = 5             !< arrival density altitude, ft
+  integer, parameter, public :: OPT_ARR_VEL = 6             !< arrival TAS, kt
+  integer, parameter, public :: OPT_LANDING_WEIGHT = 7      !< lb
+  integer, parameter, public :: OPT_CLIMB_GRADIENT = 8      !< step 2a(4), ft/ft
+  integer, parameter, public :: OPT_TWO_PERCENT = 9         !< step 2d, fraction
+  integer, parameter, public :: OPT_ALT_GIVEN = 10          !< 1: altitude nodes given, 0: spread (4.2)
+  integer, parameter, public :: OPT_VEL_GIVEN = 11          !< 1: velocity nodes given, 0: spread (4.2)
+  integer, parameter, public :: OPT_DIAGNOSE = 12           !< 1: name the cuts of an infeasible flight
+  integer, parameter, public :: OPT_CONSTRAINED = 13        !< Section 7: 1 applies step 2a
+  integer, parameter, public :: NOPT = 13
+
+  public :: build_problem, option_name, flag_option
 
 contains
 
+  !> The name of option idx (1..NOPT), as Python's Flight and the messages name it; blank outside.
+  pure function option_name(idx) result(name)
+    integer, intent(in) :: idx
+    character(len=32) :: name
+    character(len=32), parameter :: names(NOPT) = [character(len=32) :: 'mode', 'service_ceiling', &
+      'departure.altitude', 'departure.velocity', 'arrival.altitude', 'arrival.velocity', &
+      'landing_weight', 'climb_gradient', 'two_percent', 'altitude_given', 'velocity_given', &
+      'diagnose', 'constrained']
+    name = ''
+    if (idx >= 1 .and. idx <= NOPT) name = names(idx)
+  end function option_name
+
+  !> An integer-valued option (mode, the 0/1 flags): its value, or -1 when not integral.
+  pure integer function flag_option(opt, idx)
+    real(dp), intent(in) :: opt(:)
+    integer, intent(in) :: idx
+    flag_option = -1
+    if (ieee_is_finite(opt(idx))) then
+      if (abs(opt(idx)) < 1.0e6_dp) then
+        if (opt(idx) == real(nint(opt(idx)), dp)) flag_option = nint(opt(idx))
+      end if
+    end if
+  end function flag_option
+
   !> Check the flight and build the problem. alt_nodes and vel_nodes are filled by Section
   !> 4.2's spread when alt_given / vel_given is 0; dist_nodes always by 4.2's insertion.
-  subroutine build_problem(engine, ac, mode, ceiling, dep_alt, dep_vel, arr_alt, arr_vel, &
-      landing_weight, alt_given, alt_nodes, vel_given, vel_nodes, wp_dist, wp_heading, &
-      wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, climb_gradient, two_percent, &
-      dist_nodes, pb, status, message)
-    integer, intent(in) :: engine, mode, alt_given, vel_given
+  subroutine build_problem(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, &
+      wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC)
-    real(dp), intent(in) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight
+    real(dp), intent(in) :: opt(NOPT)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
     real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
     integer, intent(in) :: wx_count(:)
     real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
-    real(dp), intent(in) :: climb_gradient, two_percent
     real(dp), intent(inout) :: dist_nodes(:)
     type(problem), intent(out) :: pb
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    integer :: m, n, p, nwp, nwx, k, w
+    integer :: m, n, p, nwp, nwx, k, w, mode, alt_given, vel_given
+    real(dp) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, climb_gradient, two_percent
     real(dp), allocatable :: wpcoef(:, :)
     integer, allocatable :: wp_before(:)
     logical, allocatable :: is_wp(:)
@@ -51,6 +92,24 @@ contains
     p = size(dist_nodes)
     nwp = size(wp_dist)
     nwx = size(wx_alt)
+    mode = flag_option(opt, OPT_MODE)
+    ceiling = opt(OPT_CEILING)
+    dep_alt = opt(OPT_DEP_ALT)
+    dep_vel = opt(OPT_DEP_VEL)
+    arr_alt = opt(OPT_ARR_ALT)
+    arr_vel = opt(OPT_ARR_VEL)
+    landing_weight = opt(OPT_LANDING_WEIGHT)
+    climb_gradient = opt(OPT_CLIMB_GRADIENT)
+    two_percent = opt(OPT_TWO_PERCENT)
+    alt_given = flag_option(opt, OPT_ALT_GIVEN)
+    vel_given = flag_option(opt, OPT_VEL_GIVEN)
+    do k = OPT_ALT_GIVEN, NOPT
+      if (k == OPT_ALT_GIVEN .or. k == OPT_VEL_GIVEN .or. k == OPT_DIAGNOSE .or. k == OPT_CONSTRAINED) then
+        if (flag_option(opt, k) /= 0 .and. flag_option(opt, k) /= 1) then
+          call set_error(status, message, FP_ERR_VALUE, trim(option_name(k))//': must be 0 or 1'); return
+        end if
+      end if
+    end do
 
     if (mode /= MODE_1982 .and. mode /= MODE_REPORT) then
       call set_error(status, message, FP_ERR_VALUE, 'mode: must be "1982" or "report"'); return
@@ -112,7 +171,7 @@ contains
         write (message, '(a,i0,a)') 'weather[', k - 1, '].wind_speed: negative'
         status = FP_ERR_VALUE; return
       end if
-      if (wx_temp(k) <= -459.67_dp) then
+      if (wx_temp(k) <= ABSOLUTE_ZERO_F) then
         write (message, '(a,i0,a)') 'weather[', k - 1, '].temperature: below absolute zero'
         status = FP_ERR_VALUE; return
       end if

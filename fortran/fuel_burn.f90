@@ -3,14 +3,16 @@
 !> (knots; fps_per_kt converts them), time t (s), weight w (lb), mean density rho
 !> (slug/ft^3) and the drag multipliers r1, r2 (Figure 2-2/A-2). Burns are in pounds.
 module fp_fuel_burn
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, set_error
   use fp_aircraft, only: ENGINE_TURBOJET, ENGINE_TURBOPROP, ENGINE_PISTON, IX_SW, IX_GU, &
     IX_GD, IX_FDM, IX_WFIDLE, IX_A_TAKEOFF, NAC
   implicit none
   private
 
   public :: drag_multiplier_r1, drag_multiplier_r2, thrust_fn, turboprop_form, piston_form, &
-    turbojet_form, burn_from_thrust, segment_burn, max_fuel_flow, idle_fuel_flow
+    turbojet_form, burn_from_thrust, segment_burn, max_fuel_flow, idle_fuel_flow, check_segments
 
 contains
 
@@ -128,4 +130,43 @@ contains
     real(dp), intent(in) :: ac(NAC)
     idle_fuel_flow = ac(IX_WFIDLE)
   end function idle_fuel_flow
+
+  !> The inputs of fuel_burn's segments checked: same sizes, finite, and the physical signs.
+  pure subroutine check_segments(h1, h2, v1, v2, t, w, rho, burn, flap, fps_per_kt, ke_fps_per_kt, ke_g, &
+      status, message)
+    real(dp), intent(in) :: h1(:), h2(:), v1(:), v2(:), t(:), w(:), rho(:), burn(:)
+    real(dp), intent(in) :: flap, fps_per_kt, ke_fps_per_kt, ke_g
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i, n
+    status = FP_OK
+    message = ''
+    n = size(burn)
+    if (any([size(h1), size(h2), size(v1), size(v2), size(t), size(w), size(rho)] /= n)) then
+      call set_error(status, message, FP_ERR_SIZE, 'segments: arrays of different sizes')
+      return
+    end if
+    if (.not. ieee_is_finite(flap) .or. flap < 0.0_dp) then
+      call set_error(status, message, FP_ERR_VALUE, 'flap: must be a finite angle >= 0 deg')
+      return
+    end if
+    if (.not. (fps_per_kt > 0.0_dp .and. ke_fps_per_kt > 0.0_dp .and. ke_g > 0.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'fps_per_kt, ke_fps_per_kt, ke_g: must be positive')
+      return
+    end if
+    do i = 1, n
+      if (.not. (ieee_is_finite(h1(i)) .and. ieee_is_finite(h2(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'altitude: not a finite number')
+      else if (.not. (v1(i) > 0.0_dp .and. v2(i) > 0.0_dp .and. ieee_is_finite(v1(i) + v2(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'velocity: must be a positive finite speed')
+      else if (.not. (t(i) > 0.0_dp .and. ieee_is_finite(t(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'time: must be a positive finite time')
+      else if (.not. (w(i) > 0.0_dp .and. ieee_is_finite(w(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'weight: must be a positive finite weight')
+      else if (.not. (rho(i) > 0.0_dp .and. ieee_is_finite(rho(i)))) then
+        call set_error(status, message, FP_ERR_VALUE, 'density: must be a positive finite density')
+      end if
+      if (status /= FP_OK) return
+    end do
+  end subroutine check_segments
 end module fp_fuel_burn

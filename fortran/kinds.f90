@@ -17,6 +17,8 @@ module fp_kinds
   real(dp), parameter, public :: KE_G_1982 = 32.17_dp
   real(dp), parameter, public :: PI = 3.14159265358979323846_dp
   real(dp), parameter, public :: DEG = PI / 180.0_dp
+  !> Absolute zero in degrees Fahrenheit: no air at or below it.
+  real(dp), parameter, public :: ABSOLUTE_ZERO_F = -459.67_dp
 
   !> Section 4.3 step 2b: the fuel burn given to a forbidden move.
   real(dp), parameter, public :: B_FORBIDDEN = 99999.0_dp

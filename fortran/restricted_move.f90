@@ -4,23 +4,39 @@
 !> the arrival. Every move adds 1 to I_k or to I_p, so each node is reached from one or two
 !> nodes and left to one or two (Section 7.3) and a plane has nk (np - 1) + np (nk - 1) moves,
 !> 180 for 10 x 10. Altitude and velocity at each node come from the ridge functions
-!> (fp_ridge); the fuel model and the weather are those of Section 4 (move_burn,
-!> node_conditions), the weather taken at the diagonals' distances (fp_route_weather).
+!> (fp_ridge); the moves are fp_problem's move model (move_burn, the step 2a predicates,
+!> move_objective), the weather taken at the diagonals' distances (fp_route_weather).
 module fp_restricted_move
-  use fp_kinds, only: dp, FT_PER_NMI, B_FORBIDDEN, W_UNREACHABLE
-  use fp_aircraft, only: PHASE_CLIMB, PHASE_CRUISE
-  use fp_fuel_burn, only: max_fuel_flow
-  use fp_dynamic_program, only: problem, i8, node_conditions, move_burn
+  use fp_kinds, only: dp, B_FORBIDDEN
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, set_error
+  use fp_problem, only: problem, i8, node_conditions, move_burn, move_objective, over_max_flow, &
+    climb_allowed, descent_forbidden, deceleration_forbidden, successor_unreachable
   use fp_ridge, only: NRIDGE, ridge_altitude, ridge_velocity
   implicit none
   private
 
   integer, parameter, public :: MOVE_K = 1   !< the move to (I_k + 1, I_p)
   integer, parameter, public :: MOVE_P = 2   !< the move to (I_k, I_p + 1)
+  !> The most nodes along I_k or I_p (the flags of Figure 7-2 are two-digit indices).
+  integer, parameter, public :: MAX_PLANE_NODES = 99
 
-  public :: plane_move_count, diagonal_distances, plane_nodes, run_restricted_move, restricted_path
+  public :: check_plane, plane_move_count, diagonal_distances, plane_nodes, run_restricted_move, restricted_path
 
 contains
+
+  !> A plane of nk x np nodes: each from 2 to MAX_PLANE_NODES.
+  pure subroutine check_plane(nk, np, status, message)
+    integer, intent(in) :: nk, np
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: ios
+    status = FP_OK
+    message = ''
+    if (nk < 2 .or. np < 2 .or. nk > MAX_PLANE_NODES .or. np > MAX_PLANE_NODES) then
+      write (message, '(a,i0,a)', iostat=ios) 'plane: I_k and I_p must each run over 2 to ', MAX_PLANE_NODES, ' nodes'
+      status = FP_ERR_VALUE
+    end if
+  end subroutine check_plane
 
   !> Section 7.3: the moves of an nk x np plane, nk (np - 1) + np (nk - 1); 180 for 10 x 10.
   pure integer function plane_move_count(nk, np)
@@ -74,9 +90,9 @@ contains
   !> of 2e), the climb gradient (2a(4), F-15) before the burn, the maximum fuel flow (2a(1),
   !> F-23) after it. Without, only a ground speed that is not positive forbids a move. evals
   !> counts the fuel-burn calculations made.
-  pure subroutine run_restricted_move(pb, h, v, landing_weight, constrained, climb_gradient, w, mv, evals)
+  pure subroutine run_restricted_move(pb, h, v, landing_weight, constrained, w, mv, evals)
     type(problem), intent(in) :: pb
-    real(dp), intent(in) :: h(:, :), v(:, :), landing_weight, climb_gradient
+    real(dp), intent(in) :: h(:, :), v(:, :), landing_weight   ! the gradient limit: pb%climb_gradient
     logical, intent(in) :: constrained
     real(dp), intent(out) :: w(:, :)
     integer, intent(out) :: mv(:, :)
@@ -84,7 +100,7 @@ contains
     integer :: nk, np, q, id, a, b, s, a2, b2, alt(size(h, 1), size(h, 2)), vel(size(h, 1), size(h, 2))
     real(dp) :: rho(size(h, 1), size(h, 2))
     complex(dp) :: hwo(size(h, 1), size(h, 2)), hwi(size(h, 1), size(h, 2))
-    real(dp) :: temp, hp, bn, t, cand, dist
+    real(dp) :: temp, hp, bn, t, cand
     logical :: ok
 
     nk = size(h, 1)
@@ -102,7 +118,6 @@ contains
     vel = 1
     w(nk, np) = landing_weight
     do id = q - 1, 1, -1
-      dist = (pb%d(id + 1) - pb%d(id)) * FT_PER_NMI
       do b = max(1, id - nk + 1), min(np, id)
         a = id + 1 - b
         do s = MOVE_K, MOVE_P
@@ -111,21 +126,20 @@ contains
           if (s == MOVE_K) a2 = a + 1
           if (s == MOVE_P) b2 = b + 1
           if (a2 > nk .or. b2 > np) cycle
-          if (w(a2, b2) > W_UNREACHABLE) cycle
+          if (successor_unreachable(w(a2, b2))) cycle                                 ! 2a(5)
           if (constrained) then
-            if (h(a, b) > h(a2, b2) .and. alt(a2, b2) == 0) cycle           ! 2a(2), F-16
-            if (v(a, b) > v(a2, b2) .and. vel(a2, b2) == 0) cycle           ! 2a(3), F-16
-            if ((h(a2, b2) - h(a, b)) / dist > climb_gradient) cycle         ! 2a(4), F-15
+            if (descent_forbidden(h(a, b), h(a2, b2), alt(a2, b2))) cycle            ! 2a(2), F-16
+            if (deceleration_forbidden(v(a, b), v(a2, b2), vel(a2, b2))) cycle       ! 2a(3), F-16
+            if (.not. climb_allowed(pb, id + 1, h(a, b), h(a2, b2))) cycle           ! 2a(4), F-15
           end if
           call move_burn(pb, id + 1, h(a, b), v(a, b), rho(a, b), hwo(a, b), &
             h(a2, b2), v(a2, b2), rho(a2, b2), hwi(a2, b2), w(a2, b2), bn, t, ok)
           if (.not. ok) cycle
           evals = evals + 1
-          if (constrained) then                                               ! 2a(1), F-23
-            if (bn / t > max_fuel_flow(0.5_dp * (h(a, b) + h(a2, b2)), &
-                merge(PHASE_CLIMB, PHASE_CRUISE, h(a2, b2) > h(a, b)), pb%ac)) cycle
+          if (constrained) then                                                       ! 2a(1), F-23
+            if (over_max_flow(pb, h(a, b), h(a2, b2), bn, t)) cycle
           end if
-          cand = bn + w(a2, b2)
+          cand = move_objective(pb, bn, t) + w(a2, b2)
           if (cand < w(a, b)) then                      ! ties keep the I_k move
             w(a, b) = cand
             mv(a, b) = s

@@ -9,7 +9,7 @@ module fp_route_weather
   use fp_aircraft, only: NAC
   use fp_weather, only: NCOEF, fit_waypoints, interpolate_coefficients
   use fp_matrix, only: strictly_increasing
-  use fp_dynamic_program, only: problem, apply_mode
+  use fp_problem, only: problem, apply_mode
   implicit none
   private
 
@@ -18,11 +18,13 @@ module fp_route_weather
 contains
 
   !> A problem holding, at each distance d(k) (nmi, strictly increasing, d(1) = 0 and the last
-  !> the arrival waypoint), the weather coefficients and courses; no node matrix (m = n = 0).
+  !> the arrival waypoint), the weather coefficients and courses; no node matrix (m = n = 0);
+!> climb_gradient is step 2a(4)'s limit.
   !> The waypoints are taken as already checked by build_problem.
   pure subroutine weather_problem(engine, ac, mode, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, d, pb, status, message)
+      wx_alt, wx_dir, wx_speed, wx_temp, d, climb_gradient, pb, status, message)
     integer, intent(in) :: engine, mode
+    real(dp), intent(in) :: climb_gradient
     real(dp), intent(in) :: ac(NAC)
     real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
     integer, intent(in) :: wx_count(:)
@@ -53,6 +55,7 @@ contains
     pb%mode = mode
     pb%ac = ac
     pb%p = p
+    pb%climb_gradient = climb_gradient
     allocate (pb%d(p), pb%coef(NCOEF, p), pb%course_out(p), pb%course_in(p))
     pb%d = d
     pb%d(p) = wp_dist(nwp)

@@ -14,10 +14,22 @@ module fp_status
   integer, parameter, public :: FP_ERR_AIRCRAFT = 5      !< an aircraft constant is missing or invalid
   integer, parameter, public :: FP_ERR_WEATHER = 6       !< a waypoint has no weather, or bad weather
   integer, parameter, public :: FP_ERR_INFEASIBLE = 7    !< no path satisfies the constraints
+  !> The highest code; Python asks status_name for each of 0..FP_LAST (errors.py).
+  integer, parameter, public :: FP_LAST = 7
 
-  public :: set_error, real_text
+  public :: set_error, real_text, status_name
 
 contains
+
+  !> The name of a status code (FP_OK .. FP_ERR_INFEASIBLE), blank for any other code.
+  pure function status_name(code) result(name)
+    integer, intent(in) :: code
+    character(len=32) :: name
+    character(len=32), parameter :: names(0:FP_LAST) = [character(len=32) :: 'FP_OK', 'FP_ERR_SIZE', &
+      'FP_ERR_VALUE', 'FP_ERR_ORDER', 'FP_ERR_COUNT', 'FP_ERR_AIRCRAFT', 'FP_ERR_WEATHER', 'FP_ERR_INFEASIBLE']
+    name = ''
+    if (code >= 0 .and. code <= FP_LAST) name = names(code)
+  end function status_name
 
   !> Fill status and message; the message is blank-padded.
   pure subroutine set_error(status, message, code, text)

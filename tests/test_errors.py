@@ -121,7 +121,7 @@ def test_core_checks_array_sizes(king_air):
 def test_plan_checks_matrix_shapes(sample):
     # The Python front allocates correctly; call the core directly with a short W.
     from fuelplan import _wrapped
-    from fuelplan.flight import MODES
+    from fuelplan.flight import _options
 
     api = _wrapped.Fuelplan_Api
     f64 = np.float64
@@ -131,9 +131,8 @@ def test_plan_checks_matrix_shapes(sample):
     wp = [np.array([0.0, 100.0]), np.array([90.0, 90.0]), np.array([0.0, 0.0])]
     wx = [np.array([10000.0, 10000.0]), np.zeros(2), np.zeros(2), np.array([20.0, 20.0])]
     nan = np.full(p, np.nan)
-    out = api.plan(2, sample.aircraft.ac, MODES["1982"], 20000.0, 5000.0, 150.0, 5000.0, 150.0,
-                   11000.0, 0, z(m), 0, z(n), *wp, np.array([1, 1], dtype=np.int32), *wx, 0.1, 0.02,
-                   nan, nan, nan, z(p), z(m, n, p - 1), zi(m, n, p), zi(m, n, p), zi(p), zi(p),
+    out = api.plan(2, sample.aircraft.ac, _options(sample), z(m), z(n), *wp,
+                   np.array([1, 1], dtype=np.int32), *wx, nan, nan, nan, z(p), z(m, n, p - 1), zi(m, n, p), zi(m, n, p), zi(p), zi(p),
                    z(p), z(p), z(p), z(p - 1), z(p - 1), z(p), z(p), z(p), z(p), z(p - 1), z(p - 1), z(p))
     status, message = out[-2], out[-1]
     assert status != 0

@@ -32,25 +32,28 @@ class MissingExtraError(FuelplanError, ImportError):
     message names the extra to install."""
 
 
-# The codes of fortran/status.f90.
-FP_OK = 0
-FP_ERR_SIZE = 1
-FP_ERR_VALUE = 2
-FP_ERR_ORDER = 3
-FP_ERR_COUNT = 4
-FP_ERR_AIRCRAFT = 5
-FP_ERR_WEATHER = 6
-FP_ERR_INFEASIBLE = 7
+def _status_codes() -> dict[str, int]:
+    """The core's status codes by name (fortran/status.f90), asked of the core: one source."""
+    from . import _wrapped
 
-_EXCEPTION = {
-    FP_ERR_SIZE: FlightInputError,
-    FP_ERR_VALUE: FlightInputError,
-    FP_ERR_ORDER: FlightInputError,
-    FP_ERR_COUNT: FlightInputError,
-    FP_ERR_AIRCRAFT: AircraftError,
-    FP_ERR_WEATHER: FlightInputError,
-    FP_ERR_INFEASIBLE: InfeasibleFlightError,
-}
+    api = _wrapped.Fuelplan_Api
+    codes = {}
+    for code in range(int(api.status_last()) + 1):
+        name = api.status_code_name(code)
+        if isinstance(name, bytes):
+            name = name.decode()
+        codes[name.strip()] = code
+    return codes
+
+
+#: The core's status codes, FP_OK = 0, FP_ERR_SIZE, ... by name.
+STATUS_CODES: dict[str, int] = _status_codes()
+FP_OK = STATUS_CODES["FP_OK"]
+
+# Which exception each code raises; a code not named here is a FlightInputError.
+_RAISES = {"FP_ERR_AIRCRAFT": AircraftError, "FP_ERR_INFEASIBLE": InfeasibleFlightError}
+_EXCEPTION = {code: _RAISES.get(name, FlightInputError) for name, code in STATUS_CODES.items()
+              if code != FP_OK}
 
 
 def check_status(status: int, message: str | bytes) -> None:

@@ -53,6 +53,38 @@ def unreachable_as_nan(W: np.ndarray) -> np.ndarray:
     return readonly(np.where(W > W_UNREACHABLE, np.nan, W))
 
 
+def _option_layout() -> tuple[str, ...]:
+    """The names of the core's flight options array, in its order, asked of the core
+    (fortran/flight.f90's OPT_*), as aircraft._layout() asks for the aircraft constants."""
+    names = []
+    for idx in range(1, int(_api.flight_option_count()) + 1):
+        name = _api.flight_option_name(idx)
+        if isinstance(name, bytes):
+            name = name.decode()
+        names.append(name.strip())
+    return tuple(names)
+
+
+#: Name of each element of the options array the core takes for a flight's scalars.
+OPTION_NAMES: tuple[str, ...] = _option_layout()
+
+
+def _options(flight: "Flight", **extra) -> np.ndarray:
+    """The flight's scalars as the core's options array; ``extra`` sets the others by name
+    (``diagnose``, ``constrained``, ``altitude_given``, ``velocity_given``). A name the core
+    asks for and nobody gives is a KeyError: a new core input must be given here."""
+    values = {
+        "mode": MODES[flight.mode], "service_ceiling": flight.service_ceiling,
+        "departure.altitude": flight.departure_altitude, "departure.velocity": flight.departure_velocity,
+        "arrival.altitude": flight.arrival_altitude, "arrival.velocity": flight.arrival_velocity,
+        "landing_weight": flight.landing_weight, "climb_gradient": flight.climb_gradient,
+        "two_percent": flight.two_percent, "altitude_given": 0, "velocity_given": 0,
+        "diagnose": 1, "constrained": 0,
+    }
+    values.update(extra)
+    return np.array([float(values[name]) for name in OPTION_NAMES], dtype=np.float64)
+
+
 def _number(field_name: str, value, *, positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise FlightInputError(f"{field_name}: {value!r} is not a number")
@@ -335,15 +367,14 @@ def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float
     upd_seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]
     uh, uv, uw = _update_arrays(p, updates, departure_weight)
     evals, n2pct, mtow, status, message = _api.plan(
-        flight.aircraft.engine_code, flight.aircraft.ac, MODES[flight.mode], flight.service_ceiling,
-        flight.departure_altitude, flight.departure_velocity, flight.arrival_altitude,
-        flight.arrival_velocity, flight.landing_weight, int(alt_given), alt, int(vel_given), vel,
+        flight.aircraft.engine_code, flight.aircraft.ac,
+        _options(flight, altitude_given=int(alt_given), velocity_given=int(vel_given)), alt, vel,
         np.array([w.distance for w in wps], dtype=f64), np.array([w.heading for w in wps], dtype=f64),
         np.array([w.variation for w in wps], dtype=f64),
         np.array([len(w.weather) for w in wps], dtype=np.int32),
         np.array([x.altitude for x in wx], dtype=f64), np.array([x.wind_direction for x in wx], dtype=f64),
         np.array([x.wind_speed for x in wx], dtype=f64), np.array([x.temperature for x in wx], dtype=f64),
-        flight.climb_gradient, flight.two_percent, uh, uv, uw,
+        uh, uv, uw,
         dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
         upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3])
     check_status(status, message)

@@ -27,7 +27,7 @@ from . import _wrapped
 from ._data import data_path
 from .aircraft import Aircraft
 from .errors import AircraftError, FlightInputError, InfeasibleFlightError, check_status
-from .flight import MODES, Flight, Plan, Update, freeze_arrays, plan, unreachable_as_nan
+from .flight import Flight, Plan, Update, _options, freeze_arrays, plan, unreachable_as_nan
 
 __all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "PLANE", "POINTS", "RidgeFit", "RestrictedPlan", "MethodComparison",
            "ComparisonRow", "read_handbook", "fit_ridge", "ridge_array", "plan_restricted_move",
@@ -243,10 +243,8 @@ def plan_restricted_move(flight: Flight, plane: tuple[int, int] = PLANE, constra
     seg = [np.zeros(q - 1, dtype=f64) for _ in range(2)]  # burn, time
     rt = np.zeros(len(RIDGE_NAMES), dtype=f64)
     moves, evals, mtow, status, message = _api.restricted_move_plan(
-        flight.aircraft.engine_code, flight.aircraft.ac, rc, MODES[flight.mode], flight.service_ceiling,
-        flight.departure_altitude, flight.departure_velocity, flight.arrival_altitude,
-        flight.arrival_velocity, flight.landing_weight, *_flight_arrays(flight), int(bool(constrained)),
-        flight.climb_gradient, node_h, node_v, dist, W, MOVE, kpath, ppath, path[0], path[1], path[2],
+        flight.aircraft.engine_code, flight.aircraft.ac, rc, _options(flight, constrained=int(bool(constrained))),
+        *_flight_arrays(flight), node_h, node_v, dist, W, MOVE, kpath, ppath, path[0], path[1], path[2],
         seg[0], seg[1], path[3], rt)
     check_status(status, message)
     used = {name: float(x) for name, x in zip(RIDGE_NAMES, rt) if name not in _UNUSED}

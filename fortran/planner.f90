@@ -1,0 +1,242 @@
+!> The planners end to end, for the facade: Section 4 (the matrix, steps 1 to 5, Section 5)
+!> and Section 7 (the restricted-move plane), each from a checked flight to its results, and
+!> the check of the dynamic program's optimised loop against the move model. Sizes are the
+!> facade's to check; values are checked where their data live (fp_aircraft, fp_flight,
+!> fp_ridge, fp_restricted_move, fp_path).
+module fp_planner
+  use fp_kinds, only: dp, W_UNREACHABLE
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_INFEASIBLE, set_error
+  use fp_aircraft, only: check_constants, IX_MTOW
+  use fp_problem, only: problem, i8, NCUT, move_burn
+  use fp_dynamic_program, only: run_dynamic_program, step_2_stage, infeasibility_message
+  use fp_path, only: NO_WEIGHT, step_4_optimum_path, step_5_pressure_altitudes, path_burn, section_5_update
+  use fp_flight, only: NOPT, OPT_DIAGNOSE, OPT_CONSTRAINED, OPT_CLIMB_GRADIENT, OPT_MODE, OPT_CEILING, &
+    OPT_DEP_ALT, OPT_DEP_VEL, OPT_ARR_ALT, OPT_ARR_VEL, OPT_LANDING_WEIGHT, OPT_ALT_GIVEN, &
+    OPT_VEL_GIVEN, OPT_TWO_PERCENT, build_problem, flag_option
+  use fp_ridge, only: check_ridge, trip_constants
+  use fp_route_weather, only: weather_problem
+  use fp_restricted_move, only: check_plane, plane_move_count, diagonal_distances, plane_nodes, &
+    run_restricted_move, restricted_path
+  implicit none
+  private
+
+  public :: plan_section_4, plan_section_7, check_move_model
+
+contains
+
+  !> Sections 3 to 5 (see the facade's plan): the problem, the dynamic program (4.3 steps
+  !> 1-3), the optimum path (step 4) and its pressure altitudes (step 5), its burns forward from
+  !> W(1,1,1) (E.1.3 item 11), and Section 5's updated path (item 12). An infeasible flight is
+  !> FP_ERR_INFEASIBLE; with the option `diagnose` = 1 the dynamic program is run a second
+  !> time counting the cuts by reason, for the message.
+  subroutine plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
+      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
+      ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
+      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), opt(NOPT)
+    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
+    real(dp), intent(inout) :: dist_nodes(:)
+    real(dp), intent(inout) :: w(:, :, :)
+    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
+    integer, intent(inout) :: ipath(:), jpath(:)
+    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
+    integer(i8), intent(out) :: evals
+    integer, intent(out) :: n2pct, mtow_exceeded
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    type(problem) :: pb
+    integer :: k, p
+    real(dp) :: wset(size(dist_nodes))
+    integer, allocatable :: cuts(:, :)
+
+    evals = 0
+    n2pct = 0
+    mtow_exceeded = 0
+    p = size(dist_nodes)
+    call check_constants(engine, ac, status, message)
+    if (status /= FP_OK) return
+    call build_problem(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message)
+    if (status /= FP_OK) return
+
+    allocate (cuts(NCUT, p))
+    call run_dynamic_program(pb, opt(OPT_LANDING_WEIGHT), w, iop, iflag, evals, n2pct, .false., cuts)
+    if (w(1, 1, 1) > W_UNREACHABLE) then
+      status = FP_ERR_INFEASIBLE
+      if (flag_option(opt, OPT_DIAGNOSE) == 1) then
+        ! The diagnosis asked for: again, counting which constraints cut the paths.
+        call run_dynamic_program(pb, opt(OPT_LANDING_WEIGHT), w, iop, iflag, evals, n2pct, .true., cuts)
+        call infeasibility_message(pb, w, cuts, message)
+      else
+        message = 'no path satisfies the constraints of Section 4.3 (plan with diagnose = 1 for the cuts)'
+      end if
+      return
+    end if
+    call step_4_optimum_path(pb, iop, ipath, jpath)
+    do k = 1, p
+      path_h(k) = pb%h(ipath(k), k)
+      path_v(k) = pb%v(jpath(k), k)
+    end do
+    call step_5_pressure_altitudes(pb, path_h, path_hp)
+    wset = NO_WEIGHT
+    call path_burn(pb, path_h, path_v, w(1, 1, 1), wset, seg_burn, path_weight, seg_time, status, message)
+    if (status /= FP_OK) return
+    if (w(1, 1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
+    call section_5_update(pb, path_h, path_v, w(1, 1, 1), upd_h, upd_v, upd_w, upd_path_h, upd_path_v, &
+      upd_hp, upd_burn, upd_time, upd_weight, status, message)
+  end subroutine plan_section_4
+
+  !> Section 7 (see the facade's restricted_move_plan).
+  subroutine plan_section_7(engine, ac, ridge, opt, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, &
+      wx_dir, wx_speed, wx_temp, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
+      path_hp, seg_burn, seg_time, path_weight, ridge_trip, moves, evals, mtow_exceeded, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), ridge(:), opt(NOPT)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(inout) :: node_h(:, :), node_v(:, :), id_dist(:), w(:, :)
+    integer, intent(inout) :: move(:, :), kpath(:), ppath(:)
+    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    real(dp), intent(inout) :: ridge_trip(:)
+    integer, intent(out) :: moves, mtow_exceeded
+    integer(i8), intent(out) :: evals
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    type(problem) :: pb4, pb
+    integer :: nk, np, q, k
+    real(dp) :: alt2(2), vel2(2), trip, wset(size(id_dist)), opt4(NOPT)
+    real(dp), allocatable :: d4(:)
+    logical :: constrained
+
+    moves = 0
+    evals = 0
+    mtow_exceeded = 0
+    nk = size(node_h, 1)
+    np = size(node_h, 2)
+    q = nk + np - 1
+    call check_constants(engine, ac, status, message)
+    if (status /= FP_OK) return
+    call check_ridge(ridge, status, message)
+    if (status /= FP_OK) return
+    call check_plane(nk, np, status, message)
+    if (status /= FP_OK) return
+
+    ! The same checks of the flight as the Section 4 planner (its matrix is not used: altitude
+    ! and velocity nodes spread, no 2% rule).
+    opt4 = opt
+    opt4(OPT_ALT_GIVEN) = 0.0_dp
+    opt4(OPT_VEL_GIVEN) = 0.0_dp
+    opt4(OPT_TWO_PERCENT) = 0.0_dp
+    allocate (d4(max(q, size(wp_dist))))
+    call build_problem(engine, ac, opt4, alt2, vel2, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, &
+      wx_dir, wx_speed, wx_temp, d4, pb4, status, message)
+    if (status /= FP_OK) return
+    constrained = flag_option(opt, OPT_CONSTRAINED) == 1
+
+    trip = wp_dist(size(wp_dist))
+    call diagonal_distances(trip, id_dist)
+    call weather_problem(engine, ac, flag_option(opt, OPT_MODE), wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, id_dist, opt(OPT_CLIMB_GRADIENT), pb, status, message)
+    if (status /= FP_OK) return
+    call trip_constants(ridge, opt(OPT_CEILING), trip, nk, np, ridge_trip)
+    call plane_nodes(ridge_trip, trip, id_dist, opt(OPT_DEP_ALT), opt(OPT_DEP_VEL), opt(OPT_ARR_ALT), &
+      opt(OPT_ARR_VEL), node_h, node_v)
+    moves = plane_move_count(nk, np)
+    call run_restricted_move(pb, node_h, node_v, opt(OPT_LANDING_WEIGHT), constrained, w, move, evals)
+    if (w(1, 1) > W_UNREACHABLE) then
+      if (constrained) then
+        call set_error(status, message, FP_ERR_INFEASIBLE, 'no restricted-move path satisfies the constraints ' &
+          //'of Section 4.3 (maximum fuel flow, climb gradient, smoothness)')
+      else
+        call set_error(status, message, FP_ERR_INFEASIBLE, 'no restricted-move path has a positive ground speed')
+      end if
+      return
+    end if
+    call restricted_path(move, kpath, ppath)
+    do k = 1, q
+      path_h(k) = node_h(kpath(k), ppath(k))
+      path_v(k) = node_v(kpath(k), ppath(k))
+    end do
+    call step_5_pressure_altitudes(pb, path_h, path_hp)
+    wset = NO_WEIGHT
+    call path_burn(pb, path_h, path_v, w(1, 1), wset, seg_burn, path_weight, seg_time, status, message)
+    if (status /= FP_OK) return
+    if (w(1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
+  end subroutine plan_section_7
+
+  !> The dynamic program's optimised loop (step_2_stage) against the move model (move_burn) on
+  !> every move of every stage 1..P-2 -> 2..P-1 of a flight, at the weights W of its solution:
+  !> compared, the moves with a positive ground speed in both; mismatched_ok, the moves where
+  !> one has a ground speed and the other not; max_burn_diff (lb) and max_time_diff (s), the
+  !> largest absolute differences; max_burn_rel, the largest relative difference of the burn.
+  subroutine check_move_model(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
+      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
+      max_burn_rel, max_time_diff, status, message)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), opt(NOPT)
+    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(inout) :: dist_nodes(:)
+    integer(i8), intent(out) :: compared, mismatched_ok
+    real(dp), intent(out) :: max_burn_diff, max_burn_rel, max_time_diff
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    type(problem) :: pb
+    integer :: m, n, p, k, i, j, mm, nn, ilast, jlast, n2pct
+    integer(i8) :: evals
+    real(dp), allocatable :: w(:, :, :), lb(:, :, :, :), lt(:, :, :, :), lg(:, :, :, :)
+    integer, allocatable :: iop(:, :, :), iflag(:, :, :), cuts(:, :)
+    real(dp) :: b, t
+    logical :: ok
+
+    compared = 0
+    mismatched_ok = 0
+    max_burn_diff = 0.0_dp
+    max_burn_rel = 0.0_dp
+    max_time_diff = 0.0_dp
+    call check_constants(engine, ac, status, message)
+    if (status /= FP_OK) return
+    call build_problem(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message)
+    if (status /= FP_OK) return
+    m = pb%m
+    n = pb%n
+    p = pb%p
+    allocate (w(m, n, p), iop(m, n, p), iflag(m, n, p), cuts(NCUT, p), lb(m, n, m, n), lt(m, n, m, n), &
+      lg(m, n, m, n))
+    call run_dynamic_program(pb, opt(OPT_LANDING_WEIGHT), w, iop, iflag, evals, n2pct, .false., cuts)
+    do k = 2, p - 1
+      ilast = merge(1, m, k == 2)
+      jlast = merge(1, n, k == 2)
+      call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, .false., cuts(:, k - 1), &
+        lb(:, :, 1:ilast, 1:jlast), lt(:, :, 1:ilast, 1:jlast), lg(:, :, 1:ilast, 1:jlast))
+      do j = 1, jlast
+        do i = 1, ilast
+          do nn = 1, n
+            do mm = 1, m
+              call move_burn(pb, k, pb%h(i, k - 1), pb%v(j, k - 1), pb%rho(i, k - 1), pb%hw_out(i, k - 1), &
+                pb%h(mm, k), pb%v(nn, k), pb%rho(mm, k), pb%hw_in(mm, k), w(mm, nn, k), b, t, ok)
+              if (ok .neqv. (lg(mm, nn, i, j) > 0.0_dp)) then
+                mismatched_ok = mismatched_ok + 1
+              else if (ok) then
+                compared = compared + 1
+                max_burn_diff = max(max_burn_diff, abs(lb(mm, nn, i, j) - b))
+                max_burn_rel = max(max_burn_rel, abs(lb(mm, nn, i, j) - b) / abs(b))
+                max_time_diff = max(max_time_diff, abs(lt(mm, nn, i, j) - t))
+              end if
+            end do
+          end do
+        end do
+      end do
+    end do
+  end subroutine check_move_model
+end module fp_planner

@@ -1,0 +1,297 @@
+!> The problem the planners solve and its moves (issue 16): the `problem` type (nodes,
+!> weather at each node, courses, the mode's constants), the two modes, the node conditions
+!> and ONE move model. For a move from node (i,j) at stage k-1 to (m,n) at stage k it gives
+!> the burn and time (move_burn), the objective (move_objective) and the public predicates of
+!> Section 4.3 step 2a: maximum fuel flow (over_max_flow, 2a(1)), descent before ascent and
+!> deceleration before acceleration (descent_forbidden, deceleration_forbidden, 2a(2)-(3)),
+!> the climb gradient (climb_allowed, 2a(4)), an unreachable successor (successor_unreachable,
+!> 2a(5)) and no ground speed (move_burn's ok). evaluate_move applies them all in the order of
+!> the text. Section 4 (fp_dynamic_program), Section 7 (fp_restricted_move) and the Section 5
+!> path burn (fp_path) all call it; nothing here knows about any planner.
+!>
+!> Plug-ins (docs/architecture.md): a new engine form goes into fp_fuel_burn's
+!> burn_from_thrust (the one place the form is chosen); a new objective term into
+!> move_objective; a new node-physics mode (e.g. density from pressure altitude and
+!> temperature, the true-course wind triangle) into apply_mode and node_conditions.
+module fp_problem
+  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE, &
+    KE_FPS_PER_KT_1982, KE_G_1982, ABSOLUTE_ZERO_F
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_WEATHER, real_text
+  use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE
+  use fp_atmosphere, only: density_a14, pressure_altitude_step5
+  use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow
+  use fp_weather, only: headwind, crosswind, temperature_at
+  implicit none
+  private
+
+  integer, parameter, public :: i8 = selected_int_kind(18)
+  integer, parameter, public :: MODE_1982 = 1    !< what the 1982 program evidently did
+  integer, parameter, public :: MODE_REPORT = 2  !< what the report's text says
+
+  !> Why a move was forbidden (step 2a), counted per stage for the infeasibility message.
+  integer, parameter, public :: CUT_UNREACHABLE = 1   !< 2a(5): W(m,n,k) > 90,000
+  integer, parameter, public :: CUT_DESCENT = 2       !< 2a(2): descent prior to ascent
+  integer, parameter, public :: CUT_DECELERATION = 3  !< 2a(3): deceleration prior to acceleration
+  integer, parameter, public :: CUT_GRADIENT = 4      !< 2a(4): climb gradient
+  integer, parameter, public :: CUT_GROUND_SPEED = 5  !< headwind not below the true airspeed
+  integer, parameter, public :: CUT_MAX_FLOW = 6      !< 2a(1): maximum fuel flow
+  integer, parameter, public :: NCUT = 6
+
+  !> Everything a segment's burn needs, fixed before the dynamic program starts.
+  type, public :: problem
+    integer :: engine = 0, mode = MODE_1982
+    real(dp) :: ac(NAC) = 0.0_dp
+    integer :: m = 0, n = 0, p = 0
+    real(dp), allocatable :: h(:, :)       !< h(i,k): density altitude of node i at stage k, ft
+    real(dp), allocatable :: v(:, :)       !< v(j,k): true airspeed of node j at stage k, kt
+    real(dp), allocatable :: d(:)          !< d(k): distance from departure, nmi
+    real(dp), allocatable :: coef(:, :)    !< coef(:,k): C1..C6 of Section 3.3 at node k
+    real(dp), allocatable :: course_out(:) !< course (deg) of the segment leaving node k
+    real(dp), allocatable :: course_in(:)  !< course (deg) of the segment arriving at node k
+    real(dp), allocatable :: rho(:, :)     !< rho(i,k): density at node (i,k), slug/ft^3
+    !> The wind at node (i,k) on the segment leaving it and on the one arriving, as
+    !> headwind + i crosswind (kt): complex numbers as plane vectors along/across the course.
+    complex(dp), allocatable :: hw_out(:, :)
+    complex(dp), allocatable :: hw_in(:, :)
+    !> Ground speed by A-13's wind triangle (report mode) or TAS less headwind (1982, F-12).
+    logical :: wind_triangle = .false.
+    real(dp) :: ke_fps_per_kt = FPS_PER_KT !< the knot of the kinetic-energy term (F-28)
+    real(dp) :: ke_g = G_FTS2              !< the g of the kinetic-energy term (F-28)
+    real(dp) :: climb_gradient = 0.10_dp   !< step 2a(4)
+    real(dp) :: two_percent = 0.02_dp      !< step 2d
+  end type problem
+
+  public :: apply_mode, node_conditions, ground_speed, prepare_nodes, check_air, move_burn, &
+    move_objective, over_max_flow, climb_allowed, descent_forbidden, deceleration_forbidden, &
+    successor_unreachable, evaluate_move
+
+contains
+
+
+  !> What the two modes change (docs/fidelity.md): the courses of the nodes and the
+  !> constants of the kinetic-energy term. pb%mode, pb%p and pb%course_* must be set up;
+  !> wp_before(k) is the waypoint at or before node k.
+  pure subroutine apply_mode(pb, wp_heading, wp_before)
+    type(problem), intent(inout) :: pb
+    real(dp), intent(in) :: wp_heading(:)
+    integer, intent(in) :: wp_before(:)
+    integer :: k, p
+    p = pb%p
+    if (pb%mode == MODE_1982) then
+      ! FIDELITY F-28: the 1982 program's kinetic-energy term used its own rounded constants.
+      pb%wind_triangle = .false.
+      pb%ke_fps_per_kt = KE_FPS_PER_KT_1982
+      pb%ke_g = KE_G_1982
+      ! FIDELITY F-11: the 1982 run took the north wind (course 0) at every node but the
+      ! arrival, which took the last waypoint's heading.
+      pb%course_out = 0.0_dp
+      pb%course_out(p) = wp_heading(size(wp_heading))
+      pb%course_in = pb%course_out
+    else
+      pb%ke_fps_per_kt = FPS_PER_KT
+      pb%ke_g = G_FTS2
+      ! FIDELITY F-12: A-13, the ground speed from the wind triangle.
+      pb%wind_triangle = .true.
+      ! Section 4.2: a node takes its waypoint's heading, an inserted node that of D_q; a
+      ! segment flies the course of the node it leaves.
+      do k = 1, p
+        pb%course_out(k) = wp_heading(wp_before(k))
+      end do
+      pb%course_in(1) = pb%course_out(1)
+      pb%course_in(2:p) = pb%course_out(1:p - 1)
+    end if
+  end subroutine apply_mode
+
+
+  !> At node k and density altitude h: temperature (Section 3.3), pressure altitude (step 5),
+  !> density from A-14 with both (FIDELITY F-10), and the headwind on the segments leaving
+  !> and arriving at the node (FIDELITY F-11).
+  pure subroutine node_conditions(pb, k, h, temp, hp, rho, hw_out, hw_in)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h
+    real(dp), intent(out) :: temp, hp, rho
+    complex(dp), intent(out) :: hw_out, hw_in
+    temp = temperature_at(pb%coef(:, k), h)
+    hp = pressure_altitude_step5(temp)
+    rho = density_a14(temp, hp)
+    hw_out = cmplx(headwind(pb%coef(:, k), pb%course_out(k), h), crosswind(pb%coef(:, k), pb%course_out(k), h), dp)
+    hw_in = cmplx(headwind(pb%coef(:, k), pb%course_in(k), h), crosswind(pb%coef(:, k), pb%course_in(k), h), dp)
+  end subroutine node_conditions
+
+  !> The ground speed (kt) at mean true airspeed vbar (kt) in the mean wind wbar (headwind +
+  !> i crosswind): A-13's wind triangle, sqrt(vbar^2 - crosswind^2) - headwind, in report
+  !> mode; vbar - headwind in 1982 mode (FIDELITY F-12). Not positive when there is none.
+  pure real(dp) function ground_speed(pb, vbar, hwbar, xw2)
+    type(problem), intent(in) :: pb
+    real(dp), intent(in) :: vbar, hwbar, xw2
+    real(dp) :: x
+    if (pb%wind_triangle) then
+      x = vbar**2 - xw2
+      ground_speed = merge(sqrt(max(x, 0.0_dp)) - hwbar, -1.0_dp, x > 0.0_dp)
+    else
+      ground_speed = vbar - hwbar
+    end if
+  end function ground_speed
+
+  !> Per-node quantities, once, before the dynamic program. A fitted temperature line can
+  !> extrapolate to no air at all: that is an error naming the node.
+  pure subroutine prepare_nodes(pb, status, message)
+    type(problem), intent(inout) :: pb
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i, k
+    real(dp) :: temp, hp
+    status = FP_OK
+    message = ''
+    if (allocated(pb%rho)) deallocate (pb%rho, pb%hw_out, pb%hw_in)
+    allocate (pb%rho(pb%m, pb%p), pb%hw_out(pb%m, pb%p), pb%hw_in(pb%m, pb%p))
+    do k = 1, pb%p
+      do i = 1, pb%m
+        call node_conditions(pb, k, pb%h(i, k), temp, hp, pb%rho(i, k), pb%hw_out(i, k), pb%hw_in(i, k))
+        call check_air(pb, k, pb%h(i, k), temp, pb%rho(i, k), status, message)
+        if (status /= FP_OK) return
+      end do
+    end do
+  end subroutine prepare_nodes
+
+  !> The air at a node must exist: temperature above absolute zero, density positive.
+  pure subroutine check_air(pb, k, h, temp, rho, status, message)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h, temp, rho
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: ios
+    status = FP_OK
+    message = ''
+    if (.not. (temp > ABSOLUTE_ZERO_F .and. rho > 0.0_dp .and. rho < 1.0_dp)) then
+      write (message, '(a,i0,7a)', iostat=ios) 'weather: the fitted temperature at distance node ', k, &
+        ' (', real_text(pb%d(k)), ' nmi) is ', real_text(temp), ' F at ', real_text(h), &
+        ' ft, which leaves no air (check the waypoints'' weather)'
+      status = FP_ERR_WEATHER
+    end if
+  end subroutine check_air
+
+  !> The burn B (lb) and time T (s) of the segment from (h1, v1) at node k-1 to (h2, v2) at
+  !> node k at weight w, given the two nodes' densities and winds (headwind + i crosswind).
+  !> Ground speed by ground_speed (FIDELITY F-12); T is the slant distance over it (F-13);
+  !> the burn is floored at idle flow (F-14). ok is false when the ground speed is not positive.
+  pure subroutine move_burn(pb, k, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w, b, t, ok)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h1, v1, rho1, h2, v2, rho2, w
+    complex(dp), intent(in) :: hw1, hw2
+    real(dp), intent(out) :: b, t
+    logical, intent(out) :: ok
+    real(dp) :: gs, dist
+    gs = ground_speed(pb, 0.5_dp * (v1 + v2), 0.5_dp * (hw1%re + hw2%re), (0.5_dp * (hw1%im + hw2%im))**2)
+    ok = gs > 0.0_dp
+    if (.not. ok) then
+      b = B_FORBIDDEN
+      t = 0.0_dp
+      return
+    end if
+    dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
+    t = sqrt(dist**2 + (h2 - h1)**2) / (gs * FPS_PER_KT)
+    b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
+      pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g)
+    b = max(b, idle_fuel_flow(pb%ac) * t)
+  end subroutine move_burn
+
+
+  !> Step 2a(1): the maximum fuel flow for climb or cruise, at the segment's mean altitude.
+  pure logical function over_max_flow(pb, h1, h2, b, t)
+    type(problem), intent(in) :: pb
+    real(dp), intent(in) :: h1, h2, b, t
+    integer :: phase
+    phase = merge(PHASE_CLIMB, PHASE_CRUISE, h2 > h1)
+    over_max_flow = b / t > max_fuel_flow(0.5_dp * (h1 + h2), phase, pb%ac)
+  end function over_max_flow
+
+
+  !> Step 2a(4): the climb gradient (H_m - H_i)/(D_k - D_k-1), both in feet, may not exceed
+  !> the limit (the printed H_i - H_m is read as a slip, FIDELITY F-15).
+  pure logical function climb_allowed(pb, k, h1, h2)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h1, h2
+    climb_allowed = (h2 - h1) / ((pb%d(k) - pb%d(k - 1)) * FT_PER_NMI) <= pb%climb_gradient
+  end function climb_allowed
+
+  !> Step 2a(2): a descent (h2 < h1) into a successor whose ALT flag is 0, i.e. a path that
+  !> climbs later, is forbidden (descent prior to ascent; FIDELITY F-16).
+  pure logical function descent_forbidden(h1, h2, alt_next)
+    real(dp), intent(in) :: h1, h2
+    integer, intent(in) :: alt_next
+    descent_forbidden = h1 > h2 .and. alt_next == 0
+  end function descent_forbidden
+
+  !> Step 2a(3): a deceleration (v2 < v1) into a successor whose VEL flag is 0 is forbidden
+  !> (deceleration prior to acceleration; FIDELITY F-16).
+  pure logical function deceleration_forbidden(v1, v2, vel_next)
+    real(dp), intent(in) :: v1, v2
+    integer, intent(in) :: vel_next
+    deceleration_forbidden = v1 > v2 .and. vel_next == 0
+  end function deceleration_forbidden
+
+  !> Step 2a(5): a successor whose weight is above 90,000 lb cannot reach the arrival.
+  pure logical function successor_unreachable(w_next)
+    real(dp), intent(in) :: w_next
+    successor_unreachable = w_next > W_UNREACHABLE
+  end function successor_unreachable
+
+  !> THE OBJECTIVE of one move, what the planners minimise summed along a path: today the
+  !> fuel burn b (lb) alone, so that W stays a weight (Section 4.3 2d). A later objective
+  !> term (a cost index: b + CI * t) is added HERE, and only here; the planners' optimised
+  !> loops, which add the burn to W directly, must then call this function (see
+  !> docs/architecture.md, "A new objective").
+  pure real(dp) function move_objective(pb, b, t)
+    type(problem), intent(in) :: pb
+    real(dp), intent(in) :: b, t
+    ! OBJECTIVE: fuel only (pb and t are for the time term a cost index adds).
+    move_objective = b
+  end function move_objective
+
+  !> The whole of step 2a for one move from (h1, v1) at stage k-1 to (h2, v2) at stage k,
+  !> whose successor has weight w_next and flags alt_next, vel_next (both 1 when the flags are
+  !> not used): in the order of the text, the successor (2a(5)), the smoothness flags
+  !> (2a(2), 2a(3)), the climb gradient (2a(4)), then the burn (2a(c)) with its ground speed
+  !> and the maximum fuel flow (2a(1)). b is the burn (B_FORBIDDEN when forbidden), t its time,
+  !> cut the CUT_* reason (0 when allowed), evaluated whether the burn was computed.
+  pure subroutine evaluate_move(pb, k, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w_next, alt_next, &
+      vel_next, b, t, cut, evaluated)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k, alt_next, vel_next
+    real(dp), intent(in) :: h1, v1, rho1, h2, v2, rho2, w_next
+    complex(dp), intent(in) :: hw1, hw2
+    real(dp), intent(out) :: b, t
+    integer, intent(out) :: cut
+    logical, intent(out) :: evaluated
+    logical :: ok
+    b = B_FORBIDDEN
+    t = 0.0_dp
+    evaluated = .false.
+    if (successor_unreachable(w_next)) then
+      cut = CUT_UNREACHABLE
+    else if (descent_forbidden(h1, h2, alt_next)) then
+      cut = CUT_DESCENT
+    else if (deceleration_forbidden(v1, v2, vel_next)) then
+      cut = CUT_DECELERATION
+    else if (.not. climb_allowed(pb, k, h1, h2)) then
+      cut = CUT_GRADIENT
+    else
+      call move_burn(pb, k, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w_next, b, t, ok)
+      if (.not. ok) then
+        cut = CUT_GROUND_SPEED
+      else
+        evaluated = .true.
+        cut = 0
+        if (over_max_flow(pb, h1, h2, b, t)) then
+          cut = CUT_MAX_FLOW
+          b = B_FORBIDDEN
+        end if
+      end if
+    end if
+  end subroutine evaluate_move
+end module fp_problem
