@@ -6,7 +6,7 @@ module fp_flight
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
     FP_ERR_WEATHER, set_error, real_text
   use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
-  use fp_weather, only: NCOEF, fit_waypoints, interpolate_coefficients
+  use fp_weather, only: NCOEF, fit_waypoints, coefficients_at
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
   use fp_problem, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode
   implicit none
@@ -79,7 +79,7 @@ contains
     type(problem), intent(out) :: pb
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    integer :: m, n, p, nwp, nwx, k, w, mode, alt_given, vel_given
+    integer :: m, n, p, nwp, nwx, k, mode, alt_given, vel_given
     real(dp) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, climb_gradient, two_percent
     real(dp), allocatable :: wpcoef(:, :)
     integer, allocatable :: wp_before(:)
@@ -263,13 +263,7 @@ contains
     do k = 1, p
       pb%h(:, k) = alt_nodes
       pb%v(:, k) = vel_nodes
-      w = wp_before(k)
-      if (is_wp(k)) then
-        pb%coef(:, k) = wpcoef(:, w)
-      else
-        pb%coef(:, k) = interpolate_coefficients(wpcoef(:, w), wpcoef(:, w + 1), wp_dist(w), &
-          wp_dist(w + 1), dist_nodes(k))
-      end if
+      pb%coef(:, k) = coefficients_at(wpcoef, wp_dist, wp_before(k), dist_nodes(k))
     end do
     ! The departure and arrival nodes (1,1,1) and (1,1,P) are the given points (Figure 4-2).
     pb%h(1, 1) = dep_alt

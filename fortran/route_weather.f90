@@ -7,7 +7,7 @@ module fp_route_weather
   use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_ORDER, FP_ERR_VALUE, set_error
   use fp_aircraft, only: NAC
-  use fp_weather, only: NCOEF, fit_waypoints, interpolate_coefficients
+  use fp_weather, only: NCOEF, fit_waypoints, coefficients_at
   use fp_matrix, only: strictly_increasing
   use fp_problem, only: problem, apply_mode
   implicit none
@@ -65,13 +65,7 @@ contains
       do w = 1, nwp
         if (wp_dist(w) <= pb%d(k)) wp_before(k) = w
       end do
-      w = wp_before(k)
-      if (w == nwp .or. pb%d(k) == wp_dist(w)) then
-        pb%coef(:, k) = wpcoef(:, w)
-      else
-        pb%coef(:, k) = interpolate_coefficients(wpcoef(:, w), wpcoef(:, w + 1), wp_dist(w), &
-          wp_dist(w + 1), pb%d(k))
-      end if
+      pb%coef(:, k) = coefficients_at(wpcoef, wp_dist, wp_before(k), pb%d(k))
     end do
     call apply_mode(pb, wp_heading, wp_before)
   end subroutine weather_problem

@@ -10,7 +10,8 @@ module fp_weather
 
   integer, parameter, public :: NCOEF = 6
 
-  public :: fit_waypoint, fit_waypoints, headwind, crosswind, temperature_at, interpolate_coefficients
+  public :: fit_waypoint, fit_waypoints, headwind, crosswind, temperature_at, interpolate_coefficients, &
+    coefficients_at
 
 contains
 
@@ -113,4 +114,18 @@ contains
     real(dp), intent(in) :: c(NCOEF), h
     temperature_at = c(5) + c(6) * h
   end function temperature_at
+
+  !> Section 3.3 at route distance d (nmi), the one rule for every planner: w is the waypoint
+  !> at or before d; at a waypoint (and at the last) its own fit, between two waypoints the
+  !> coefficients linear in distance (interpolate_coefficients).
+  pure function coefficients_at(wpcoef, wp_dist, w, d) result(c)
+    real(dp), intent(in) :: wpcoef(:, :), wp_dist(:), d
+    integer, intent(in) :: w
+    real(dp) :: c(NCOEF)
+    if (w == size(wp_dist) .or. d == wp_dist(w)) then
+      c = wpcoef(:, w)
+    else
+      c = interpolate_coefficients(wpcoef(:, w), wpcoef(:, w + 1), wp_dist(w), wp_dist(w + 1), d)
+    end if
+  end function coefficients_at
 end module fp_weather
