@@ -8,7 +8,8 @@
   3. the numpy baseline on the same flights, asserting the same path, W(1,1,1) to 1e-6
      relative and the same evaluation count, and the speed ratio;
   4. a scaling table over M, N and P with the fitted growth exponents;
-  5. a memory check: resident memory before and after 10,000 plans of the sample.
+  5. a memory check: resident memory before and after 10,000 plans of the sample;
+  6. two threads planning two dense flights at once against one (benchmarks/threads.py).
 
     python benchmarks/run.py            # everything; writes docs/performance.md
     python benchmarks/run.py --quick    # fewer repetitions, smaller grids; writes nothing
@@ -37,6 +38,7 @@ sys.path.insert(0, str(HERE))
 import check_baseline  # noqa: E402
 import flights  # noqa: E402
 import numpy_dp  # noqa: E402
+import threads as threads_bench  # noqa: E402
 import fuelplan  # noqa: E402
 from fuelplan.flight import plan  # noqa: E402
 
@@ -309,6 +311,20 @@ def scaling(quick: bool) -> dict:
     return out
 
 
+# ----------------------------------------------------------------------------- 6. threads
+
+def bench_threads(quick: bool) -> dict:
+    size = threads_bench.MEDIUM if quick else threads_bench.DENSE
+    fl = threads_bench.two_flights(size)
+    plan(fl[0])
+    rounds = [threads_bench.one_round(fl) for _ in range(3)]
+    ratio = float(np.median([two / one for one, two in rounds]))
+    grid = "x".join(map(str, size))
+    log(f"  threads {grid}: two plans in two threads take {ratio:.2f}x the time of one "
+        f"(median of {len(rounds)}; target <= {threads_bench.TARGET}x)")
+    return {"grid": grid, "rounds": rounds, "ratio": ratio}
+
+
 # ----------------------------------------------------------------------------- 5. memory
 
 def memory(plans: int) -> dict:
@@ -487,6 +503,20 @@ def render(res: dict) -> str:
     a("|---:|---:|---:|---:|---:|")
     a(f"| {mem['plans']} | {mem['before_kib']} | {mem['after_kib']} | {mem['delta_kib']} | {mem['per_plan_bytes']:.2f} |")
     a("")
+    thr = res.get("threads")
+    if thr:
+        a("## 6. Two threads")
+        a("")
+        a(f"Two {thr['grid']} flights planned at once in two threads (the core releases the GIL,")
+        a("docs/architecture.md) against one planned alone, per round; target at most "
+          f"{threads_bench.TARGET}x the time of one.")
+        a("")
+        a("| round | one plan s | two plans in two threads s | ratio |")
+        a("|---:|---:|---:|---:|")
+        for i, (one, two) in enumerate(thr["rounds"], 1):
+            a(f"| {i} | {one:.3f} | {two:.3f} | {two / one:.2f} |")
+        a(f"| median | | | **{thr['ratio']:.2f}** |")
+        a("")
     return "\n".join(L)
 
 
@@ -526,6 +556,8 @@ def main(argv=None) -> int:
     res["scaling"] = scaling(args.quick)
     log("5. memory")
     res["memory"] = memory(2000 if args.quick else 10000)
+    log("6. two threads")
+    res["threads"] = bench_threads(args.quick)
     res["elapsed_s"] = time.perf_counter() - t0
     res["machine"]["load_average_end"] = " ".join(f"{x:.2f}" for x in os.getloadavg())
     busy1, steal1 = cpu_jiffies()

@@ -8,12 +8,13 @@ module fp_flight
   use fp_aircraft, only: NAC, IX_VNE, IX_VS, IX_OEW
   use fp_weather, only: NCOEF, fit_waypoints, coefficients_at
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
+  use fp_dynamic_program, only: IOP_BASE
   use fp_problem, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode
   implicit none
   private
 
   !> IOP = OH*100 + OV holds velocity indices up to 99 (Appendix E.1.1).
-  integer, parameter, public :: MAX_VELOCITY_NODES = 99
+  integer, parameter, public :: MAX_VELOCITY_NODES = IOP_BASE - 1
   integer, parameter, public :: MAX_ALTITUDE_NODES = 999
   integer, parameter, public :: MAX_DISTANCE_NODES = 9999
 
