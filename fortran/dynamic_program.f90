@@ -11,8 +11,7 @@ module fp_dynamic_program
   use fp_aircraft, only: PHASE_CLIMB, PHASE_CRUISE, IX_SW, ENGINE_TURBOPROP
   use fp_fuel_burn, only: max_fuel_flow, idle_fuel_flow, burn_from_thrust
   use fp_problem, only: problem, i8, NCUT, CUT_UNREACHABLE, CUT_DESCENT, CUT_DECELERATION, &
-    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, ground_speed, move_burn, over_max_flow, &
-    climb_allowed, evaluate_move
+    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, climb_allowed, evaluate_move
   implicit none
   private
 
@@ -112,7 +111,7 @@ contains
     integer, allocatable :: lst(:, :, :), pos(:, :, :), mdesc(:)
     real(dp) :: wmin
     integer :: t, n, c, mwmin, nwmin
-    logical :: turboprop
+    logical :: turboprop, wind_triangle
 
     nm = pb%m
     nn = pb%n
@@ -123,6 +122,7 @@ contains
       jlast = 1
     end if
     turboprop = pb%engine == ENGINE_TURBOPROP
+    wind_triangle = pb%wind_triangle
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
     idle = idle_fuel_flow(pb%ac)
     k15 = pb%ac(15)
@@ -213,6 +213,20 @@ contains
     !$omp end parallel
 
   contains
+
+    !> fp_problem's ground_speed, here so that the compiler inlines it into the loops over m
+    !> (a call into another module would stop them vectorising); move_model_check asserts
+    !> that it gives the model's verdict and time on every move.
+    pure real(dp) function lane_ground_speed(vbar, hwbar, xw2) result(gs)
+      real(dp), intent(in) :: vbar, hwbar, xw2
+      real(dp) :: x
+      if (wind_triangle) then
+        x = vbar**2 - xw2
+        gs = merge(sqrt(max(x, 0.0_dp)) - hwbar, -1.0_dp, x > 0.0_dp)
+      else
+        gs = vbar - hwbar
+      end if
+    end function lane_ground_speed
 
     !> The optimised burn, time and ground speed of every move of the stage (the check).
     subroutine every_lane()
@@ -315,7 +329,7 @@ contains
       real(dp), intent(in) :: wmn, h1, vbar, vt, vt3, inv_vt, dke
       real(dp), intent(out) :: b, t, gs
       real(dp) :: fn
-      gs = ground_speed(pb, vbar, hwbar(m, i), xw2(m, i))
+      gs = lane_ground_speed(vbar, hwbar(m, i), xw2(m, i))
       t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
       if (turboprop) then
         b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
