@@ -9,6 +9,8 @@ take about the time of one. Target: at most 1.3 times the time of one.
 
 Each round times one plan alone, then two plans started together in two threads (the
 wall time until both have finished); the ratio is taken per round and the median reported.
+The two flights are equal (two Flight objects built from the same seed), so that a ratio of
+1.0 means perfect overlap; with different flights the slower one alone would set the floor.
 Never part of the test suite; the ratio depends on what else runs on the machine.
 """
 
@@ -36,7 +38,7 @@ TARGET = 1.3
 
 def two_flights(size):
     m, n, p = size
-    return [flights.synthetic(m, n, p, seed=s, mode="report", title=f"THREADS {s}") for s in (0, 1)]
+    return [flights.synthetic(m, n, p, seed=0, mode="report", title=f"THREADS {s}") for s in (1, 2)]
 
 
 def one_round(fl):
@@ -52,12 +54,15 @@ def one_round(fl):
 
     threads = [threading.Thread(target=work, args=(i,)) for i in (0, 1)]
     t0 = time.perf_counter()
+    c0 = time.process_time()
     for t in threads:
         t.start()
     for t in threads:
         t.join()
     t_two = time.perf_counter() - t0
-    np.testing.assert_array_equal(out[0].W, alone.W)
+    one_round.parallelism = (time.process_time() - c0) / t_two
+    for got in out:
+        np.testing.assert_array_equal(got.W, alone.W)
     return t_one, t_two
 
 
@@ -73,8 +78,10 @@ def main(argv=None) -> int:
     for r in range(args.rounds):
         t_one, t_two = one_round(fl)
         ratios.append(t_two / t_one)
+        # CPU seconds of the process per wall second while both threads ran: about 2 when they
+        # run at once, at most about 1 when the GIL serialises them (less when others load it).
         print(f"  round {r + 1}: one plan {t_one:.3f} s, two plans in two threads {t_two:.3f} s, "
-              f"ratio {t_two / t_one:.2f}", flush=True)
+              f"ratio {t_two / t_one:.2f}, CPU s per wall s {one_round.parallelism:.2f}", flush=True)
     ratio = statistics.median(ratios)
     grid = "x".join(map(str, size))
     verdict = "met" if ratio <= TARGET else "not met"
