@@ -7,10 +7,10 @@
 !> Each wrapper is marked f2py `threadsafe` (tools/generate_wrappers.py): the GIL is released
 !> while the core runs, which keeps no state between calls.
 module fuelplan_api
-  use fp_kinds, only: dp, ABSOLUTE_ZERO_F
+  use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_LAST, set_error, status_name
   use fp_aircraft, only: NAC, constant_name, constant_required, check_constants, PHASE_TAKEOFF, PHASE_CRUISE
-  use fp_atmosphere, only: isa_density, density_a14, pressure_altitude_step5
+  use fp_atmosphere, only: isa_density, density_a14, pressure_altitude_step5, check_temperatures
   use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow, check_segments
   use fp_problem, only: i8
   use fp_flight, only: NOPT, option_name
@@ -159,11 +159,9 @@ contains
     call same_size(size(temp_f), size(rho), status, message)
     if (status == FP_OK) call same_size(size(hp), size(rho), status, message)
     if (status /= FP_OK) return
+    call check_temperatures(temp_f, status, message)
+    if (status /= FP_OK) return
     do i = 1, size(rho)
-      if (.not. (temp_f(i) > ABSOLUTE_ZERO_F)) then
-        call set_error(status, message, FP_ERR_VALUE, 'temperature: not above absolute zero')
-        return
-      end if
       rho(i) = density_a14(temp_f(i), hp(i))
     end do
   end subroutine density_actual

@@ -1,11 +1,12 @@
 !> Density and the pressure altitude of Section 4.3 step 5 (Appendix A.1.4, A-14, A-15).
 module fp_atmosphere
-  use fp_kinds, only: dp
+  use fp_kinds, only: dp, ABSOLUTE_ZERO_F
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, set_error
   implicit none
   private
 
 
-  public :: isa_density, density_a14, pressure_altitude_step5
+  public :: isa_density, density_a14, pressure_altitude_step5, check_temperatures
 
 contains
 
@@ -34,4 +35,15 @@ contains
     pressure_altitude_step5 = (temp_f - 59.0_dp) / (-0.003566_dp)
   end function pressure_altitude_step5
 
+
+  !> Temperatures (deg F) for A-14/A-15: each above absolute zero.
+  pure subroutine check_temperatures(temp_f, status, message)
+    real(dp), intent(in) :: temp_f(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (.not. all(temp_f > ABSOLUTE_ZERO_F)) &
+      call set_error(status, message, FP_ERR_VALUE, 'temperature: not above absolute zero')
+  end subroutine check_temperatures
 end module fp_atmosphere
