@@ -48,6 +48,8 @@ def _status_codes() -> dict[str, int]:
 
 #: The core's status codes, FP_OK = 0, FP_ERR_SIZE, ... by name.
 STATUS_CODES: dict[str, int] = _status_codes()
+# FP_OK, FP_ERR_SIZE, ... FP_ERR_INFEASIBLE as module constants, as before, from the core.
+globals().update(STATUS_CODES)
 FP_OK = STATUS_CODES["FP_OK"]
 
 # Which exception each code raises; a code not named here is a FlightInputError.
