@@ -68,7 +68,7 @@ contains
         if (cut > 0) cuts(cut) = cuts(cut) + 1
         w(i, j, p - 1) = b + w(1, 1, p)
         iop(i, j, p - 1) = pack_iop(1, 1)
-        iflag(i, j, p - 1) = pack_iflag(1, 1)
+        iflag(i, j, p - 1) = pack_iflag(1, 1)                     ! FIDELITY F-27
       end do
     end do
   end subroutine step_1_last_segment

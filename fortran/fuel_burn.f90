@@ -67,7 +67,7 @@ contains
     real(dp), intent(in) :: t, vt, fn, dh
     real(dp) :: delta
     delta = 1.0_dp
-    if (dh > 0.0_dp) delta = exp(ac(15) / t * (abs(dh) + dh))
+    if (dh > 0.0_dp) delta = exp(ac(15) / t * (abs(dh) + dh))         ! FIDELITY F-26
     piston_form = delta * t * (ac(16) * vt * fn + ac(17)) &
       + t * (1.0_dp - delta) * (ac(18) * vt**2 * fn**2 + ac(19) * vt * fn + ac(20))
   end function piston_form

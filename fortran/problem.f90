@@ -193,10 +193,10 @@ contains
       return
     end if
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
-    t = sqrt(dist**2 + (h2 - h1)**2) / (gs * FPS_PER_KT)
+    t = sqrt(dist**2 + (h2 - h1)**2) / (gs * FPS_PER_KT)             ! FIDELITY F-13
     b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
       pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g)
-    b = max(b, idle_fuel_flow(pb%ac) * t)
+    b = max(b, idle_fuel_flow(pb%ac) * t)                            ! FIDELITY F-14
   end subroutine move_burn
 
 
@@ -205,7 +205,7 @@ contains
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: h1, h2, b, t
     integer :: phase
-    phase = merge(PHASE_CLIMB, PHASE_CRUISE, h2 > h1)
+    phase = merge(PHASE_CLIMB, PHASE_CRUISE, h2 > h1)                ! FIDELITY F-23
     over_max_flow = b / t > max_fuel_flow(0.5_dp * (h1 + h2), phase, pb%ac)
   end function over_max_flow
 

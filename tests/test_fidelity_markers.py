@@ -11,15 +11,8 @@ ROOT = Path(__file__).resolve().parents[1]
 ENTRIES = sorted({entry for page in (ROOT / "docs").glob("*.md")
                   for entry in re.findall(r"^\*\*(F-\d\d) ", page.read_text(), re.M)})
 
-# Entries whose marker belongs in a Fortran file the Fortran-core restructuring (issue 16) is
-# rewriting; the lead adds them after that merge, and each xfail must then be removed.
-_PENDING_IN_FORTRAN = {
-    "F-13": "fortran: the move's time, the slant distance over the ground speed (move model)",
-    "F-14": "fortran: the idle floor B = max(B, WFIDLE T) of every move (move model)",
-    "F-23": "fortran: step 2a(1), the climb or cruise row of the maximum fuel flow (move model)",
-    "F-26": "fortran/fuel_burn.f90: the piston blend delta",
-    "F-27": "fortran: step 1c, ALT = VEL = 1 on every move into the arrival",
-}
+# Entries whose marker is not in the code yet (each a strict xfail, to be removed when added).
+_PENDING_IN_FORTRAN: dict[str, str] = {}
 
 
 def _marked() -> set[str]:
