@@ -11,6 +11,9 @@ module fp_aircraft
   integer, parameter, public :: ENGINE_TURBOJET = 1   !< Figures A-1, A-3
   integer, parameter, public :: ENGINE_TURBOPROP = 2  !< Figures A-4, A-5
   integer, parameter, public :: ENGINE_PISTON = 3     !< turbocharged piston, Figures A-6, A-7
+  !> The Boeing 767-300ER model of Franco, Valenzuela and Rivas (Appendix, eq. (11)-(16)):
+  !> compressible drag polar, maximum thrust and SFC laws (fortran/jet_model.f90).
+  integer, parameter, public :: ENGINE_POLAR_JET = 4
 
   ! K1..K20 sit at AC(1..20): AC(n) is K_n.
   integer, parameter, public :: IX_SW = 21
@@ -26,7 +29,27 @@ module fp_aircraft
   integer, parameter, public :: IX_A_TAKEOFF = 40     !< A1..A5 (takeoff) at 41..45
   integer, parameter, public :: IX_A_CLIMB = 45       !< A1..A5 (climb) at 46..50
   integer, parameter, public :: IX_A_CRUISE = 50      !< A1..A5 (cruise) at 51..55
-  integer, parameter, public :: NAC = 55
+  !> The polar jet's constants in the paper's SI units (FIDELITY F-70): S_REF (m^2), T_SL (N),
+  !> C_SL (kg/(s N)), L_H (J/kg), CD0_I, CD1_I, CD2_I, then Table 1's k0j, k1j, k2j (j = 1..5).
+  integer, parameter, public :: IX_PJ = 55
+  integer, parameter, public :: IX_S_REF = 56
+  integer, parameter, public :: IX_T_SL = 57
+  integer, parameter, public :: IX_C_SL = 58
+  integer, parameter, public :: IX_L_H = 59
+  integer, parameter, public :: IX_CD0I = 60
+  integer, parameter, public :: IX_CD1I = 61
+  integer, parameter, public :: IX_CD2I = 62
+  integer, parameter, public :: IX_K0J = 62           !< k01..k05 at 63..67
+  integer, parameter, public :: IX_K1J = 67           !< k11..k15 at 68..72
+  integer, parameter, public :: IX_K2J = 72           !< k21..k25 at 73..77
+  !> The speed and altitude envelope, any engine form, 0 where none is given (F-74): VMO (kt
+  !> CAS), MMO, HMAX (ft, pressure altitude); and the step 2a(5) threshold WUNREACH (lb), 0 for
+  !> the report's 90,000 (F-76).
+  integer, parameter, public :: IX_VMO = 78
+  integer, parameter, public :: IX_MMO = 79
+  integer, parameter, public :: IX_HMAX = 80
+  integer, parameter, public :: IX_WUNREACH = 81
+  integer, parameter, public :: NAC = 81
 
   !> Rows of the maximum fuel flow polynomial of Tables B-1/B-3.
   integer, parameter, public :: PHASE_TAKEOFF = 1
@@ -69,14 +92,44 @@ contains
     case (IX_A_TAKEOFF + 1:IX_A_CRUISE + 5)
       write (name, '(a,i0,a)') 'A', mod(idx - IX_A_TAKEOFF - 1, 5) + 1, &
         trim(phase((idx - IX_A_TAKEOFF - 1) / 5 + 1))
+    case (IX_S_REF)
+      name = 'S_REF'
+    case (IX_T_SL)
+      name = 'T_SL'
+    case (IX_C_SL)
+      name = 'C_SL'
+    case (IX_L_H)
+      name = 'L_H'
+    case (IX_CD0I)
+      name = 'CD0_I'
+    case (IX_CD1I)
+      name = 'CD1_I'
+    case (IX_CD2I)
+      name = 'CD2_I'
+    case (IX_K0J + 1:IX_K2J + 5)
+      write (name, '(a,i0,a,i0)') 'K', (idx - IX_K0J - 1) / 5, '_', mod(idx - IX_K0J - 1, 5) + 1
+    case (IX_VMO)
+      name = 'VMO'
+    case (IX_MMO)
+      name = 'MMO'
+    case (IX_HMAX)
+      name = 'HMAX'
+    case (IX_WUNREACH)
+      name = 'WUNREACH'
     end select
   end function constant_name
 
   !> True where an aircraft of this engine form needs AC(idx): K1, K2 and the engine's own
   !> K constants (turbojet K7..K14, turboprop K15..K17, piston K15..K20), and every
-  !> non-K constant of Tables B-1/B-3.
+  !> non-K constant of Tables B-1/B-3. The polar jet needs its own SI constants, VNE (derived
+  !> when 0), VS, MTOW, OEW, WFIDLE, VMO, MMO and HMAX; SW is derived from S_REF.
   pure logical function constant_required(engine, idx)
     integer, intent(in) :: engine, idx
+    if (engine == ENGINE_POLAR_JET) then
+      constant_required = (idx > IX_PJ .and. idx <= IX_HMAX) .or. any(idx == [IX_VS, IX_MTOW, &
+        IX_OEW, IX_WFIDLE])
+      return
+    end if
     select case (idx)
     case (1, 2)
       constant_required = .true.
@@ -91,7 +144,7 @@ contains
       case default
         constant_required = .false.
       end select
-    case (IX_SW:NAC)
+    case (IX_SW:IX_A_CRUISE + 5)
       constant_required = .true.
     case default
       constant_required = .false.
@@ -101,7 +154,7 @@ contains
   pure logical function engine_valid(engine)
     integer, intent(in) :: engine
     engine_valid = engine == ENGINE_TURBOJET .or. engine == ENGINE_TURBOPROP &
-      .or. engine == ENGINE_PISTON
+      .or. engine == ENGINE_PISTON .or. engine == ENGINE_POLAR_JET
   end function engine_valid
 
   !> Check an aircraft's constants: the size of AC, finite values, and the physical signs.

@@ -25,6 +25,8 @@ module fuelplan_api
     status_last, status_code_name, flight_option_count, flight_option_name, &
     fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, &
     restricted_move_plan, ridge_constants_fit, move_model_check
+  ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
+  public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit, path_speeds
 
 contains
 
@@ -372,4 +374,125 @@ contains
       wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
       max_burn_rel, max_time_diff, status, message)
   end subroutine move_model_check
+
+  ! ---------------------------------------------------------------------------------------
+  ! Issue 11: the B767-300ER of Franco et al. (the polar jet, fortran/jet_model.f90), the
+  ! level-flight performance table (fortran/performance.f90) and the turbojet form fitted to
+  ! the B767 (fortran/turbojet_fit.f90). Sizes checked here, values by the modules.
+  ! ---------------------------------------------------------------------------------------
+
+  !> fp_jet_model's derive_polar_jet: an aircraft's derived constants, in place, before
+  !> check_aircraft (the polar jet's SW and VNE; nothing for the other forms).
+  subroutine aircraft_derive(engine, ac, status, message)
+    use fp_jet_model, only: derive_polar_jet
+    integer, intent(in) :: engine
+    real(dp), intent(inout) :: ac(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    if (size(ac) /= NAC) then
+      call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size'); return
+    end if
+    call derive_polar_jet(engine, ac, status, message)
+  end subroutine aircraft_derive
+
+  !> fp_performance's performance_table: level flight at ISA at the points (h(i) ft, v(i) kt
+  !> TAS), weight w (lb): fuel flow (lb/h), drag (lbf), maximum thrust (lbf) and fuel flow
+  !> (lb/h), Mach, CAS (kt), C_L, limit (0 within, 1 above the maximum thrust, 2 beyond
+  !> VMO/MMO/HMAX); fps_per_kt the knot of the report's forms (F-01).
+  subroutine level_performance(engine, ac, h, v, w, fps_per_kt, flow, drag, thrust_max, flow_max, mach, &
+      cas, cl, limit, status, message)
+    use fp_performance, only: performance_table
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), h(:), v(:)
+    real(dp), intent(in) :: w, fps_per_kt
+    real(dp), intent(inout) :: flow(:), drag(:), thrust_max(:), flow_max(:), mach(:), cas(:), cl(:)
+    integer, intent(inout) :: limit(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    if (any([size(v), size(flow), size(drag), size(thrust_max), size(flow_max), size(mach), size(cas), &
+             size(cl), size(limit)] /= size(h))) then
+      call set_error(status, message, FP_ERR_SIZE, 'performance: arrays of different sizes'); return
+    end if
+    call performance_table(engine, ac, h, v, w, fps_per_kt, flow, drag, thrust_max, flow_max, mach, cas, cl, &
+      limit, status, message)
+  end subroutine level_performance
+
+  !> fp_performance's tas_of_mach: true airspeed (kt) of Mach numbers at ISA altitudes (ft).
+  subroutine tas_for_mach(h, mach, v, status, message)
+    use fp_performance, only: tas_of_mach
+    real(dp), intent(in) :: h(:), mach(:)
+    real(dp), intent(inout) :: v(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    if (size(mach) /= size(h) .or. size(v) /= size(h)) then
+      call set_error(status, message, FP_ERR_SIZE, 'tas_for_mach: arrays of different sizes'); return
+    end if
+    call tas_of_mach(h, mach, v, status, message)
+  end subroutine tas_for_mach
+
+  !> fp_jet_model's jet_thrust_ceiling: the polar jet's thrust ceiling (ft, ISA) at weight w
+  !> (lb) with the residual climb roc_fpm (ft/min).
+  subroutine jet_ceiling(engine, ac, w, roc_fpm, ceiling_ft, status, message)
+    use fp_jet_model, only: jet_thrust_ceiling
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:)
+    real(dp), intent(in) :: w, roc_fpm
+    real(dp), intent(out) :: ceiling_ft
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    ceiling_ft = 0.0_dp
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    call jet_thrust_ceiling(engine, ac, w, roc_fpm, ceiling_ft, status, message)
+  end subroutine jet_ceiling
+
+  !> fp_turbojet_fit's fit_turbojet: the report's turbojet constants acm (NAC) fitted to the
+  !> polar jet ac over hgrid (ft) x mgrid x wgrid (lb), C_L at most cl_max; sched(5) the
+  !> maximum-flow rows' speeds (takeoff Mach; climb CAS kt, Mach; cruise CAS kt, Mach).
+  !> Per point (h fastest, then Mach, then weight): used, v_kt, cl, ref_flow and fit_flow
+  !> (lb/h); a_sd (%), lam_sd(2) (%), npts.
+  subroutine turbojet_constants_fit(engine, ac, hgrid, mgrid, wgrid, cl_max, sched, acm, used, v_kt, cl, &
+      ref_flow, fit_flow, a_sd, lam_sd, npts, status, message)
+    use fp_turbojet_fit, only: fit_turbojet, check_fit_inputs
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), hgrid(:), mgrid(:), wgrid(:), sched(:)
+    real(dp), intent(in) :: cl_max
+    real(dp), intent(inout) :: acm(:), v_kt(:), cl(:), ref_flow(:), fit_flow(:), lam_sd(:)
+    integer, intent(inout) :: used(:)
+    real(dp), intent(out) :: a_sd
+    integer, intent(out) :: npts, status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: acm_(NAC), lam(2)
+    a_sd = 0.0_dp
+    npts = 0
+    call check_aircraft(engine, ac, status, message)
+    if (status /= FP_OK) return
+    if (size(acm) /= NAC .or. size(lam_sd) /= 2) then
+      call set_error(status, message, FP_ERR_SIZE, 'turbojet fit: acm must have NAC, lam_sd 2 elements'); return
+    end if
+    call check_fit_inputs(engine, cl_max, sched, status, message)
+    if (status /= FP_OK) return
+    call fit_turbojet(ac, hgrid, mgrid, wgrid, cl_max, sched, acm_, used, v_kt, cl, ref_flow, fit_flow, &
+      a_sd, lam, npts, status, message)
+    acm = acm_
+    lam_sd = lam
+  end subroutine turbojet_constants_fit
+
+  !> fp_performance's path_mach_cas: Mach and CAS (kt) at path nodes of pressure altitude hp
+  !> (ft, step 5) and TAS v (kt).
+  subroutine path_speeds(hp, v, mach, cas, status, message)
+    use fp_performance, only: path_mach_cas
+    real(dp), intent(in) :: hp(:), v(:)
+    real(dp), intent(inout) :: mach(:), cas(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (any([size(v), size(mach), size(cas)] /= size(hp))) then
+      call set_error(status, message, FP_ERR_SIZE, 'path_speeds: arrays of different sizes'); return
+    end if
+    call path_mach_cas(hp, v, mach, cas)
+  end subroutine path_speeds
 end module fuelplan_api

@@ -6,12 +6,12 @@
 !> optimised form, which tests/test_dynamic_program.py checks against the model on every move
 !> (the facade's move_model_check). Steps 4 and 5 and Section 5 are fp_path's.
 module fp_dynamic_program
-  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, B_FORBIDDEN, W_UNREACHABLE
+  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT
   use fp_status, only: real_text
-  use fp_aircraft, only: PHASE_CLIMB, PHASE_CRUISE, IX_SW, ENGINE_TURBOPROP
-  use fp_fuel_burn, only: max_fuel_flow, idle_fuel_flow, burn_from_thrust
+  use fp_aircraft, only: PHASE_CLIMB, PHASE_CRUISE, IX_SW, ENGINE_TURBOPROP, ENGINE_POLAR_JET
+  use fp_fuel_burn, only: max_fuel_flow, idle_fuel_flow, burn_from_thrust, polar_jet_thrust
   use fp_problem, only: problem, i8, NCUT, CUT_UNREACHABLE, CUT_DESCENT, CUT_DECELERATION, &
-    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, climb_allowed, evaluate_move
+    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, CUT_MAX_THRUST, CUT_ENVELOPE, climb_allowed, evaluate_move
   implicit none
   private
 
@@ -104,14 +104,14 @@ contains
     integer(i8) :: nev
     real(dp) :: dist, h1, idle, a1, a2, k15
     real(dp), allocatable :: dh(:, :), slant(:, :), rs(:, :), inv_rs(:, :), hwbar(:, :), e16(:, :)
-    real(dp), allocatable :: e17(:, :), ffmax(:, :), xw2(:, :)
+    real(dp), allocatable :: e17(:, :), ffmax(:, :), xw2(:, :), rhobar(:, :), tbar(:, :)
     integer, allocatable :: mtops(:), altf(:, :), velf(:, :)
     real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :)
     real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
     integer, allocatable :: lst(:, :, :), pos(:, :, :), mdesc(:)
     real(dp) :: wmin
     integer :: t, n, c, mwmin, nwmin
-    logical :: turboprop, wind_triangle
+    logical :: turboprop, wind_triangle, polar
 
     nm = pb%m
     nn = pb%n
@@ -123,13 +123,15 @@ contains
     end if
     turboprop = pb%engine == ENGINE_TURBOPROP
     wind_triangle = pb%wind_triangle
+    polar = pb%engine == ENGINE_POLAR_JET
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
     idle = idle_fuel_flow(pb%ac)
     k15 = pb%ac(15)
     a1 = pb%ac(15) * pb%ac(1) / 2.0_dp
     a2 = 2.0_dp * pb%ac(15) * pb%ac(2)
     allocate (dh(nm, ilast), slant(nm, ilast), rs(nm, ilast), inv_rs(nm, ilast), hwbar(nm, ilast), xw2(nm, ilast), &
-      e16(nm, ilast), e17(nm, ilast), ffmax(nm, ilast), mtops(ilast), altf(nm, nn), velf(nm, nn))
+      e16(nm, ilast), e17(nm, ilast), ffmax(nm, ilast), mtops(ilast), altf(nm, nn), velf(nm, nn), &
+      rhobar(nm, ilast), tbar(nm, ilast))
     do i = 1, ilast
       h1 = pb%h(i, k - 1)
       mtops(i) = 0
@@ -146,6 +148,10 @@ contains
         e16(m, i) = pb%ac(16) * e17(m, i)
         ffmax(m, i) = max_fuel_flow(0.5_dp * (h1 + pb%h(m, k)), merge(PHASE_CLIMB, PHASE_CRUISE, dh(m, i) > 0.0_dp), &
           pb%ac)
+        ! The polar jet: no fuel-flow limit, its thrust limit instead (lane's over, F-76).
+        if (polar) ffmax(m, i) = huge(1.0_dp)
+        rhobar(m, i) = 0.5_dp * (pb%rho(i, k - 1) + pb%rho(m, k))
+        tbar(m, i) = 0.5_dp * (pb%temp(i, k - 1) + pb%temp(m, k))
       end do
     end do
     altf = iflag(:, :, k) / IFLAG_BASE        ! ALT(m,n,k)
@@ -156,7 +162,7 @@ contains
     end if
     allocate (wok(nm, nn), altd(nm, nn), veld(nm, nn), desc(nm, ilast), mdesc(ilast), &
       lst(nm, nn, 0:3), pos(0:nm, nn, 0:3))
-    wok = merge(1.0_dp, 0.0_dp, w(:, :, k) <= W_UNREACHABLE)
+    wok = merge(1.0_dp, 0.0_dp, w(:, :, k) <= pb%w_unreachable)
     altd = real(altf, dp)
     veld = real(velf, dp)
     do i = 1, ilast
@@ -172,7 +178,7 @@ contains
       do n = 1, nn
         c = 0
         do m = 1, nm
-          if (w(m, n, k) <= W_UNREACHABLE .and. (iand(t, 1) == 0 .or. altf(m, n) == 1) &
+          if (w(m, n, k) <= pb%w_unreachable .and. (iand(t, 1) == 0 .or. altf(m, n) == 1) &
               .and. (iand(t, 2) == 0 .or. velf(m, n) == 1)) then
             c = c + 1
             lst(c, n, t) = m
@@ -232,13 +238,14 @@ contains
     subroutine every_lane()
       integer :: ii, jj, mm, nn2
       real(dp) :: vbar, vt, vt3, inv_vt, dke
+      logical :: over
       do jj = 1, jlast
         do ii = 1, ilast
           do nn2 = 1, nn
             call speeds(pb%v(jj, k - 1), pb%v(nn2, k), vbar, vt, vt3, inv_vt, dke)
             do mm = 1, nm
-              call lane(mm, ii, w(mm, nn2, k), pb%h(ii, k - 1), vbar, vt, vt3, inv_vt, dke, &
-                lane_burn(mm, nn2, ii, jj), lane_time(mm, nn2, ii, jj), lane_gs(mm, nn2, ii, jj))
+              call lane(mm, ii, w(mm, nn2, k), pb%h(ii, k - 1), pb%v(jj, k - 1), pb%v(nn2, k), vbar, vt, vt3, &
+                inv_vt, dke, lane_burn(mm, nn2, ii, jj), lane_time(mm, nn2, ii, jj), lane_gs(mm, nn2, ii, jj), over)
             end do
           end do
         end do
@@ -264,12 +271,12 @@ contains
       if (.not. diagnose) call sparse_best(i, j, found, best, oh, ov, bbest, nev)
       if (found) then
         bconst = move_value(i, j, i, j)
-      else if (.not. diagnose .and. bbest >= B_FORBIDDEN) then
+      else if (.not. diagnose .and. bbest >= pb%b_forbidden) then
         ! no move allowed at all: the state cannot reach the arrival (2a(5) for its predecessors)
-        best = B_FORBIDDEN + wmin
+        best = pb%b_forbidden + wmin
         oh = mwmin
         ov = nwmin
-        bconst = B_FORBIDDEN
+        bconst = pb%b_forbidden
       else
         call full_best(i, j, cand, burn, tmax, cmin, nevacc, nev, cutl, best, oh, ov)
         bbest = burn(oh, ov)
@@ -277,7 +284,7 @@ contains
       end if
       ! 2d: keep the constant altitude/velocity move when the best burn differs from its
       ! burn by less than 2% (FIDELITY F-17).
-      if ((oh /= i .or. ov /= j) .and. bconst < B_FORBIDDEN .and. bbest < B_FORBIDDEN) then
+      if ((oh /= i .or. ov /= j) .and. bconst < pb%b_forbidden .and. bbest < pb%b_forbidden) then
         if (abs(bbest - bconst) < pb%two_percent * bconst) then
           oh = i
           ov = j
@@ -299,16 +306,17 @@ contains
     real(dp) function move_value(i, j, m, n) result(b)
       integer, intent(in) :: i, j, m, n
       real(dp) :: h1, v1, v2, vbar, vt, vt3, inv_vt, gs, t, dke, wmn
-      logical :: counted
+      logical :: counted, over
       h1 = pb%h(i, k - 1)
       v1 = pb%v(j, k - 1)
       v2 = pb%v(n, k)
       call speeds(v1, v2, vbar, vt, vt3, inv_vt, dke)
       wmn = w(m, n, k)
-      call lane(m, i, wmn, h1, vbar, vt, vt3, inv_vt, dke, b, t, gs)
-      counted = gs > 0.0_dp .and. wmn <= W_UNREACHABLE .and. m <= mtops(i) &
-        .and. .not. (h1 > pb%h(m, k) .and. altf(m, n) == 0) .and. .not. (v1 > v2 .and. velf(m, n) == 0)
-      if (.not. counted .or. b > ffmax(m, i) * t) b = B_FORBIDDEN
+      call lane(m, i, wmn, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, b, t, gs, over)
+      counted = gs > 0.0_dp .and. wmn <= pb%w_unreachable .and. m <= mtops(i) &
+        .and. .not. (h1 > pb%h(m, k) .and. altf(m, n) == 0) .and. .not. (v1 > v2 .and. velf(m, n) == 0) &
+        .and. pb%env(i, j, k - 1) .and. pb%env(m, n, k)
+      if (.not. counted .or. b > ffmax(m, i) * t .or. over) b = pb%b_forbidden
     end function move_value
 
     !> What a move's burn needs of its two speeds v1 -> v2 (kt): the mean TAS in kt and ft/s,
@@ -323,15 +331,23 @@ contains
       dke = ((v2 * pb%ke_fps_per_kt)**2 - (v1 * pb%ke_fps_per_kt)**2) / (2.0_dp * pb%ke_g)
     end subroutine speeds
 
-    !> One move's time t and burn b (F-14 floor included), gs its ground speed.
-    subroutine lane(m, i, wmn, h1, vbar, vt, vt3, inv_vt, dke, b, t, gs)
+    !> One move's time t and burn b (F-14 floor included), gs its ground speed; over is true
+    !> when the polar jet's thrust is above its maximum (2a(1), F-76).
+    subroutine lane(m, i, wmn, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, b, t, gs, over)
       integer, intent(in) :: m, i
-      real(dp), intent(in) :: wmn, h1, vbar, vt, vt3, inv_vt, dke
+      real(dp), intent(in) :: wmn, h1, v1, v2, vbar, vt, vt3, inv_vt, dke
       real(dp), intent(out) :: b, t, gs
-      real(dp) :: fn
+      logical, intent(out) :: over
+      real(dp) :: fn, tm, c
       gs = lane_ground_speed(vbar, hwbar(m, i), xw2(m, i))
       t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
-      if (turboprop) then
+      over = .false.
+      if (polar) then
+        call polar_jet_thrust(h1, pb%h(m, k), v1, v2, t, wmn, rhobar(m, i), tbar(m, i), pb%ac, FPS_PER_KT, &
+          pb%ke_fps_per_kt, pb%ke_g, fn, tm, c)
+        b = burn_from_thrust(pb%engine, pb%ac, t, vt, fn, h1, pb%h(m, k), 0.0_dp, c)
+        over = fn > tm
+      else if (turboprop) then
         b = t * (a1 * rs(m, i) * vt3 + a2 * wmn**2 * inv_rs(m, i) * inv_vt + e16(m, i)) &
           + k15 * wmn * (dke + dh(m, i))
       else
@@ -353,13 +369,14 @@ contains
       integer(i8), intent(out) :: nev
       integer :: n, m, q, t, tt, seg, q1, q2, md, mt, mbn
       real(dp) :: h1, v1, v2, vbar, vt, vt3, inv_vt, dke, b, tm, gs, c, bestn, bbn
+      logical :: over
       h1 = pb%h(i, k - 1)
       v1 = pb%v(j, k - 1)
       mt = mtops(i)
       md = min(mdesc(i), mt)
       nev = 0
       best = huge(1.0_dp)
-      bbest = B_FORBIDDEN
+      bbest = pb%b_forbidden
       mb = 1
       nb = 1
       do n = 1, nn
@@ -367,7 +384,7 @@ contains
         call speeds(v1, v2, vbar, vt, vt3, inv_vt, dke)
         t = merge(2, 0, v1 > v2)
         bestn = huge(1.0_dp)
-        bbn = B_FORBIDDEN
+        bbn = pb%b_forbidden
         mbn = nm + 1
         ! descents (the list with ALT = 1), then level moves and climbs up to the gradient's limit
         do seg = 1, 2
@@ -382,10 +399,11 @@ contains
           end if
           do q = q1, q2
             m = lst(q, n, tt)
-            call lane(m, i, w(m, n, k), h1, vbar, vt, vt3, inv_vt, dke, b, tm, gs)
+            if (.not. (pb%env(i, j, k - 1) .and. pb%env(m, n, k))) cycle         ! F-74
+            call lane(m, i, w(m, n, k), h1, v1, v2, vbar, vt, vt3, inv_vt, dke, b, tm, gs, over)
             if (.not. (gs > 0.0_dp)) cycle
             nev = nev + 1
-            if (b > ffmax(m, i) * tm) cycle                                    ! 2a(1)
+            if (b > ffmax(m, i) * tm .or. over) cycle                          ! 2a(1)
             c = b + w(m, n, k)
             if (c < bestn) then
               bestn = c
@@ -401,7 +419,7 @@ contains
           nb = n
         end if
       end do
-      found = best < B_FORBIDDEN + wmin
+      found = best < pb%b_forbidden + wmin
     end subroutine sparse_best
 
     !> Every move of (i,j,k-1) at once, vectorised over m; with diagnose, the cuts by reason.
@@ -414,7 +432,8 @@ contains
       integer, intent(out) :: mb, nb
       integer :: m, n, c, mtop, m8
       real(dp) :: okd, decd, h1, v1, v2, vbar, vt, vt3, inv_vt, dke, gs, t, b, wmn, fn, acc(8), gsm(nm)
-      logical :: decel
+      real(dp) :: envd(nm), overd(nm)
+      logical :: decel, over
       v1 = pb%v(j, k - 1)
       h1 = pb%h(i, k - 1)
       mtop = mtops(i)
@@ -425,23 +444,25 @@ contains
         decel = v1 > v2
         decd = merge(1.0_dp, 0.0_dp, decel)
         do m = 1, mtop
-          call lane(m, i, w(m, n, k), h1, vbar, vt, vt3, inv_vt, dke, burn(m, n), t, gs)
+          call lane(m, i, w(m, n, k), h1, v1, v2, vbar, vt, vt3, inv_vt, dke, burn(m, n), t, gs, over)
           tmax(m) = ffmax(m, i) * t
           gsm(m) = gs
+          overd(m) = merge(1.0_dp, 0.0_dp, over)
+          envd(m) = merge(1.0_dp, 0.0_dp, pb%env(i, j, k - 1) .and. pb%env(m, n, k))
         end do
         ! 2a(2), (3), (5) and the ground speed as 0/1 factors (double lanes vectorise).
         do m = 1, mtop
           okd = merge(1.0_dp, 0.0_dp, gsm(m) > 0.0_dp) * wok(m, n) &             ! 2a(5)
             * (1.0_dp - desc(m, i) * (1.0_dp - altd(m, n))) &                     ! 2a(2), F-16
-            * (1.0_dp - decd * (1.0_dp - veld(m, n)))                             ! 2a(3), F-16
+            * (1.0_dp - decd * (1.0_dp - veld(m, n))) * envd(m)                   ! 2a(3), F-16, F-74
           nevacc(m) = nevacc(m) + okd
-          okd = okd * merge(0.0_dp, 1.0_dp, burn(m, n) > tmax(m))                 ! 2a(1)
-          burn(m, n) = merge(burn(m, n), B_FORBIDDEN, okd > 0.5_dp)               ! 2b, 2c
+          okd = okd * merge(0.0_dp, 1.0_dp, burn(m, n) > tmax(m)) * (1.0_dp - overd(m))  ! 2a(1)
+          burn(m, n) = merge(burn(m, n), pb%b_forbidden, okd > 0.5_dp)            ! 2b, 2c
           cand(m) = burn(m, n) + w(m, n, k)                                       ! 2d
         end do
         do m = mtop + 1, nm
-          burn(m, n) = B_FORBIDDEN
-          cand(m) = B_FORBIDDEN + w(m, n, k)
+          burn(m, n) = pb%b_forbidden
+          cand(m) = pb%b_forbidden + w(m, n, k)
         end do
         ! The column's minimum (eight lanes at a time: minval's NaN care serialises it; the
         ! candidates are never NaN) and the first m that reaches it.
@@ -458,7 +479,7 @@ contains
           ! The first constraint of 2a that forbids each move, in the order of the text.
           do m = 1, nm
             c = 0
-            if (w(m, n, k) > W_UNREACHABLE) then
+            if (w(m, n, k) > pb%w_unreachable) then
               c = CUT_UNREACHABLE
             else if (h1 > pb%h(m, k) .and. altf(m, n) == 0) then
               c = CUT_DESCENT
@@ -466,10 +487,12 @@ contains
               c = CUT_DECELERATION
             else if (m > mtop) then
               c = CUT_GRADIENT
+            else if (envd(m) < 0.5_dp) then
+              c = CUT_ENVELOPE
             else if (.not. (gsm(m) > 0.0_dp)) then
               c = CUT_GROUND_SPEED
-            else if (burn(m, n) >= B_FORBIDDEN) then
-              c = CUT_MAX_FLOW
+            else if (burn(m, n) >= pb%b_forbidden) then
+              c = merge(CUT_MAX_THRUST, CUT_MAX_FLOW, polar)
             end if
             if (c > 0) cutl(c) = cutl(c) + 1
           end do
@@ -523,7 +546,7 @@ contains
     evals = 0
     n2pct = 0
     cuts = 0
-    w = B_FORBIDDEN
+    w = pb%b_forbidden
     iop = 0
     iflag = 0
     w(1, 1, pb%p) = landing_weight
@@ -542,12 +565,13 @@ contains
     character(len=*), intent(out) :: message
     character(len=*), parameter :: names(NCUT) = [character(len=40) :: &
       'successor unreachable', 'descent before ascent', 'deceleration before acceleration', &
-      'climb gradient', 'no ground speed (headwind)', 'maximum fuel flow']
+      'climb gradient', 'no ground speed (headwind)', 'maximum fuel flow', 'maximum thrust', &
+      'speed or altitude envelope']
     character(len=64) :: part
     integer :: k, c, ios
     do k = pb%p - 1, 1, -1
       if (k == 1) exit
-      if (all(w(:, :, k) > W_UNREACHABLE)) exit
+      if (all(w(:, :, k) > pb%w_unreachable)) exit
     end do
     write (message, '(a,i0,a,a,a)', iostat=ios) 'no path satisfies the constraints of Section 4.3: from distance node ', &
       k, ' (', real_text(pb%d(k)), ' nmi) every move was cut:'

@@ -9,7 +9,7 @@ module fp_flight
   use fp_weather, only: NCOEF, fit_waypoints, coefficients_at
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
   use fp_dynamic_program, only: IOP_BASE
-  use fp_problem, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode
+  use fp_problem, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode, set_aircraft
   implicit none
   private
 
@@ -251,9 +251,8 @@ contains
     call fit_waypoints(wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, wpcoef, status, message)
     if (status /= FP_OK) return
 
-    pb%engine = engine
+    call set_aircraft(pb, engine, ac)
     pb%mode = mode
-    pb%ac = ac
     pb%m = m
     pb%n = n
     pb%p = p

@@ -6,13 +6,15 @@ module fp_fuel_burn
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, set_error
-  use fp_aircraft, only: ENGINE_TURBOJET, ENGINE_TURBOPROP, ENGINE_PISTON, IX_SW, IX_GU, &
+  use fp_aircraft, only: ENGINE_TURBOJET, ENGINE_TURBOPROP, ENGINE_PISTON, ENGINE_POLAR_JET, IX_SW, IX_GU, &
     IX_GD, IX_FDM, IX_WFIDLE, IX_A_TAKEOFF, NAC
+  use fp_jet_model, only: polar_jet_state, isa, M_PER_FT
   implicit none
   private
 
   public :: drag_multiplier_r1, drag_multiplier_r2, thrust_fn, turboprop_form, piston_form, &
-    turbojet_form, burn_from_thrust, segment_burn, max_fuel_flow, idle_fuel_flow, check_segments
+    turbojet_form, burn_from_thrust, segment_burn, max_fuel_flow, idle_fuel_flow, check_segments, &
+    polar_jet_form, polar_jet_thrust
 
 contains
 
@@ -86,12 +88,40 @@ contains
     turbojet_form = t * vt * fn / (vt * a) + t * lam1
   end function turbojet_form
 
+  !> The polar jet (Franco et al. (15)-(16), fortran/jet_model.f90): B = c max(F_n, 0) T, c in
+  !> lb/(lbf s); the thrust never goes below idle thrust 0 (FIDELITY F-78: the paper's descent
+  !> is unpowered).
+  elemental real(dp) function polar_jet_form(c, t, fn)
+    real(dp), intent(in) :: c, t, fn
+    polar_jet_form = c * max(fn, 0.0_dp) * t
+  end function polar_jet_form
+
+  !> F_n of Figure 2-1 with the polar jet's drag in place of the K1, K2 polar: the drag of
+  !> (11)-(12) at the segment's mean condition, then the same kinetic- and potential-energy
+  !> terms as thrust_fn (F-28 constants). Also the maximum thrust tmax (lbf) and c
+  !> (lb/(lbf s)) at the mean condition; temp_f is the mean temperature (deg F).
+  pure subroutine polar_jet_thrust(h1, h2, v1, v2, t, w, rho, temp_f, ac, fps_per_kt, ke_fps_per_kt, ke_g, &
+      fn, tmax, c)
+    real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, temp_f, fps_per_kt, ke_fps_per_kt, ke_g
+    real(dp), intent(in) :: ac(NAC)
+    real(dp), intent(out) :: fn, tmax, c
+    real(dp) :: vt, drag
+    call polar_jet_state(ac, 0.5_dp * (v1 + v2), rho, temp_f, w, drag, tmax, c)
+    vt = 0.5_dp * (v1 + v2) * fps_per_kt
+    fn = drag + w / (2.0_dp * ke_g) * ((v2 * ke_fps_per_kt)**2 - (v1 * ke_fps_per_kt)**2) / (t * vt) &
+      + w / (t * vt) * (h2 - h1)
+  end subroutine polar_jet_thrust
+
   !> The burn from the thrust F_n by the aircraft's engine form.
-  pure real(dp) function burn_from_thrust(engine, ac, t, vt, fn, h1, h2, e17)
+  pure real(dp) function burn_from_thrust(engine, ac, t, vt, fn, h1, h2, e17, c_jet)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC)
     real(dp), intent(in) :: t, vt, fn, h1, h2, e17
+    real(dp), intent(in), optional :: c_jet  !< the polar jet's c at the segment, lb/(lbf s)
     select case (engine)
+    case (ENGINE_POLAR_JET)
+      burn_from_thrust = 0.0_dp
+      if (present(c_jet)) burn_from_thrust = polar_jet_form(c_jet, t, fn)
     case (ENGINE_TURBOJET)
       burn_from_thrust = turbojet_form(ac, t, vt, fn, h1, h2)
     case (ENGINE_PISTON)
@@ -103,11 +133,23 @@ contains
 
   !> The burn of one segment: F_n (thrust_fn), then the engine's form.
   pure real(dp) function segment_burn(engine, h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, &
-      ke_fps_per_kt, ke_g)
+      ke_fps_per_kt, ke_g, temp_f)
     integer, intent(in) :: engine
     real(dp), intent(in) :: h1, h2, v1, v2, t, w, rho, r1, r2, fps_per_kt, ke_fps_per_kt, ke_g
     real(dp), intent(in) :: ac(NAC)
-    real(dp) :: fn, e17
+    real(dp), intent(in), optional :: temp_f  !< the polar jet's mean temperature, deg F (ISA's at the mean altitude when absent)
+    real(dp) :: fn, e17, tmax, c, tf, tk, p, r
+    if (engine == ENGINE_POLAR_JET) then
+      if (present(temp_f)) then
+        tf = temp_f
+      else
+        call isa(0.25_dp * (h1 + h2) * M_PER_FT * 2.0_dp, tk, p, r)
+        tf = tk * 1.8_dp - 459.67_dp
+      end if
+      call polar_jet_thrust(h1, h2, v1, v2, t, w, rho, tf, ac, fps_per_kt, ke_fps_per_kt, ke_g, fn, tmax, c)
+      segment_burn = burn_from_thrust(engine, ac, t, 0.5_dp * (v1 + v2) * fps_per_kt, fn, h1, h2, 0.0_dp, c)
+      return
+    end if
     fn = thrust_fn(h1, h2, v1, v2, t, w, rho, r1, r2, ac, fps_per_kt, ke_fps_per_kt, ke_g)
     e17 = 0.0_dp
     if (engine == ENGINE_TURBOPROP) e17 = exp(ac(17) * 0.5_dp * (h1 + h2))

@@ -4,7 +4,7 @@
 !> facade's to check; values are checked where their data live (fp_aircraft, fp_flight,
 !> fp_ridge, fp_restricted_move, fp_path).
 module fp_planner
-  use fp_kinds, only: dp, W_UNREACHABLE
+  use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_INFEASIBLE, set_error
   use fp_aircraft, only: check_constants, IX_MTOW
   use fp_problem, only: problem, i8, NCUT, move_burn
@@ -67,7 +67,7 @@ contains
 
     allocate (cuts(NCUT, p))
     call run_dynamic_program(pb, opt(OPT_LANDING_WEIGHT), w, iop, iflag, evals, n2pct, .false., cuts)
-    if (w(1, 1, 1) > W_UNREACHABLE) then
+    if (w(1, 1, 1) > pb%w_unreachable) then
       status = FP_ERR_INFEASIBLE
       if (flag_option(opt, OPT_DIAGNOSE) == 1) then
         ! The diagnosis asked for: again, counting which constraints cut the paths.
@@ -150,7 +150,7 @@ contains
       opt(OPT_ARR_VEL), node_h, node_v)
     moves = plane_move_count(nk, np)
     call run_restricted_move(pb, node_h, node_v, opt(OPT_LANDING_WEIGHT), constrained, w, move, evals)
-    if (w(1, 1) > W_UNREACHABLE) then
+    if (w(1, 1) > pb%w_unreachable) then
       if (constrained) then
         call set_error(status, message, FP_ERR_INFEASIBLE, 'no restricted-move path satisfies the constraints ' &
           //'of Section 4.3 (maximum fuel flow, climb gradient, smoothness)')

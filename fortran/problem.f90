@@ -17,9 +17,10 @@ module fp_problem
   use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE, &
     KE_FPS_PER_KT_1982, KE_G_1982, ABSOLUTE_ZERO_F
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_WEATHER, real_text
-  use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE
+  use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE, ENGINE_POLAR_JET, IX_WUNREACH, IX_VMO, IX_MMO, IX_HMAX
   use fp_atmosphere, only: density_a14, pressure_altitude_step5
-  use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow
+  use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow, polar_jet_thrust
+  use fp_jet_model, only: node_in_envelope
   use fp_weather, only: headwind, crosswind, temperature_at
   implicit none
   private
@@ -35,7 +36,9 @@ module fp_problem
   integer, parameter, public :: CUT_GRADIENT = 4      !< 2a(4): climb gradient
   integer, parameter, public :: CUT_GROUND_SPEED = 5  !< headwind not below the true airspeed
   integer, parameter, public :: CUT_MAX_FLOW = 6      !< 2a(1): maximum fuel flow
-  integer, parameter, public :: NCUT = 6
+  integer, parameter, public :: CUT_MAX_THRUST = 7    !< 2a(1) for the polar jet: maximum thrust
+  integer, parameter, public :: CUT_ENVELOPE = 8      !< a node beyond VMO, MMO or HMAX (F-74)
+  integer, parameter, public :: NCUT = 8
 
   !> Everything a segment's burn needs, fixed before the dynamic program starts.
   type, public :: problem
@@ -59,14 +62,41 @@ module fp_problem
     real(dp) :: ke_g = G_FTS2              !< the g of the kinetic-energy term (F-28)
     real(dp) :: climb_gradient = 0.10_dp   !< step 2a(4)
     real(dp) :: two_percent = 0.02_dp      !< step 2d
+    !> Step 2a(5)'s threshold and step 2b's forbidden burn, the aircraft's (FIDELITY F-76):
+    !> 90,000 and 99,999 lb unless its file sets WUNREACH (then WUNREACH + 9,999).
+    real(dp) :: w_unreachable = W_UNREACHABLE
+    real(dp) :: b_forbidden = B_FORBIDDEN
+    real(dp), allocatable :: temp(:, :)    !< temp(i,k): temperature at node (i,k), deg F
+    !> env(i,j,k): node (i,j,k) within VMO, MMO and HMAX (all true without an envelope, F-74)
+    logical, allocatable :: env(:, :, :)
+    logical :: has_envelope = .false.
   end type problem
 
   public :: apply_mode, node_conditions, ground_speed, prepare_nodes, check_air, move_burn, &
     move_objective, over_max_flow, climb_allowed, descent_forbidden, deceleration_forbidden, &
-    successor_unreachable, evaluate_move
+    successor_unreachable, evaluate_move, set_aircraft, over_max_thrust, outside_envelope, &
+    segment_temperature
 
 contains
 
+
+  !> The aircraft of a problem: its engine form, constants, and the thresholds of steps 2a(5)
+  !> and 2b (FIDELITY F-76): the report's 90,000 and 99,999 lb, or WUNREACH and WUNREACH +
+  !> 9,999 when the aircraft's file sets WUNREACH (the report's pair keeps its 9,999 gap).
+  pure subroutine set_aircraft(pb, engine, ac)
+    type(problem), intent(inout) :: pb
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(NAC)
+    pb%engine = engine
+    pb%ac = ac
+    pb%w_unreachable = W_UNREACHABLE
+    pb%b_forbidden = B_FORBIDDEN
+    if (ac(IX_WUNREACH) > 0.0_dp) then
+      pb%w_unreachable = ac(IX_WUNREACH)
+      pb%b_forbidden = ac(IX_WUNREACH) + (B_FORBIDDEN - W_UNREACHABLE)
+    end if
+    pb%has_envelope = ac(IX_VMO) > 0.0_dp .or. ac(IX_MMO) > 0.0_dp .or. ac(IX_HMAX) > 0.0_dp
+  end subroutine set_aircraft
 
   !> What the two modes change (docs/fidelity.md): the courses of the nodes and the
   !> constants of the kinetic-energy term. pb%mode, pb%p and pb%course_* must be set up;
@@ -140,17 +170,26 @@ contains
     type(problem), intent(inout) :: pb
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    integer :: i, k
-    real(dp) :: temp, hp
+    integer :: i, j, k
+    real(dp) :: hp
     status = FP_OK
     message = ''
     if (allocated(pb%rho)) deallocate (pb%rho, pb%hw_out, pb%hw_in)
-    allocate (pb%rho(pb%m, pb%p), pb%hw_out(pb%m, pb%p), pb%hw_in(pb%m, pb%p))
+    if (allocated(pb%temp)) deallocate (pb%temp)
+    if (allocated(pb%env)) deallocate (pb%env)
+    allocate (pb%rho(pb%m, pb%p), pb%hw_out(pb%m, pb%p), pb%hw_in(pb%m, pb%p), pb%temp(pb%m, pb%p), &
+      pb%env(pb%m, size(pb%v, 1), pb%p))
+    pb%env = .true.
     do k = 1, pb%p
       do i = 1, pb%m
-        call node_conditions(pb, k, pb%h(i, k), temp, hp, pb%rho(i, k), pb%hw_out(i, k), pb%hw_in(i, k))
-        call check_air(pb, k, pb%h(i, k), temp, pb%rho(i, k), status, message)
+        call node_conditions(pb, k, pb%h(i, k), pb%temp(i, k), hp, pb%rho(i, k), pb%hw_out(i, k), pb%hw_in(i, k))
+        call check_air(pb, k, pb%h(i, k), pb%temp(i, k), pb%rho(i, k), status, message)
         if (status /= FP_OK) return
+        if (pb%has_envelope) then
+          do j = 1, size(pb%v, 1)
+            pb%env(i, j, k) = node_in_envelope(pb%ac, pb%v(j, k), pb%rho(i, k), pb%temp(i, k))
+          end do
+        end if
       end do
     end do
   end subroutine prepare_nodes
@@ -188,16 +227,55 @@ contains
     gs = ground_speed(pb, 0.5_dp * (v1 + v2), 0.5_dp * (hw1%re + hw2%re), (0.5_dp * (hw1%im + hw2%im))**2)
     ok = gs > 0.0_dp
     if (.not. ok) then
-      b = B_FORBIDDEN
+      b = pb%b_forbidden
       t = 0.0_dp
       return
     end if
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
     t = sqrt(dist**2 + (h2 - h1)**2) / (gs * FPS_PER_KT)             ! FIDELITY F-13
-    b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
-      pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g)
+    if (pb%engine == ENGINE_POLAR_JET) then
+      b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
+        pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g, segment_temperature(pb, k, h1, h2))
+    else
+      b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
+        pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g)
+    end if
     b = max(b, idle_fuel_flow(pb%ac) * t)                            ! FIDELITY F-14
   end subroutine move_burn
+
+  !> The mean temperature (deg F) of the segment from h1 at node k-1 to h2 at node k (Section
+  !> 3.3's fitted temperatures at the two ends), for the polar jet's Mach and thrust.
+  pure real(dp) function segment_temperature(pb, k, h1, h2)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h1, h2
+    segment_temperature = 0.5_dp * (temperature_at(pb%coef(:, k - 1), h1) + temperature_at(pb%coef(:, k), h2))
+  end function segment_temperature
+
+  !> Step 2a(1) for the polar jet (FIDELITY F-76): the move's thrust F_n above the maximum
+  !> thrust T_M (13)-(14) at the segment's mean condition is forbidden. Other forms: never.
+  pure logical function over_max_thrust(pb, k, h1, v1, rho1, h2, v2, rho2, w, t)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h1, v1, rho1, h2, v2, rho2, w, t
+    real(dp) :: fn, tmax, c
+    over_max_thrust = .false.
+    if (pb%engine /= ENGINE_POLAR_JET) return
+    call polar_jet_thrust(h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), segment_temperature(pb, k, h1, h2), &
+      pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g, fn, tmax, c)
+    over_max_thrust = fn > tmax
+  end function over_max_thrust
+
+  !> A node at stage k, density altitude h, TAS v (kt), density rho beyond VMO, MMO or HMAX
+  !> (FIDELITY F-74); never for an aircraft without an envelope.
+  pure logical function outside_envelope(pb, k, h, v, rho)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h, v, rho
+    outside_envelope = .false.
+    if (.not. pb%has_envelope) return
+    outside_envelope = .not. node_in_envelope(pb%ac, v, rho, temperature_at(pb%coef(:, k), h))
+  end function outside_envelope
 
 
   !> Step 2a(1): the maximum fuel flow for climb or cruise, at the segment's mean altitude.
@@ -235,10 +313,12 @@ contains
     deceleration_forbidden = v1 > v2 .and. vel_next == 0
   end function deceleration_forbidden
 
-  !> Step 2a(5): a successor whose weight is above 90,000 lb cannot reach the arrival.
-  pure logical function successor_unreachable(w_next)
+  !> Step 2a(5): a successor whose weight is above 90,000 lb (the aircraft's threshold, F-76)
+  !> cannot reach the arrival.
+  pure logical function successor_unreachable(pb, w_next)
+    type(problem), intent(in) :: pb
     real(dp), intent(in) :: w_next
-    successor_unreachable = w_next > W_UNREACHABLE
+    successor_unreachable = w_next > pb%w_unreachable
   end function successor_unreachable
 
   !> THE OBJECTIVE of one move, what the planners minimise summed along a path: today the
@@ -269,10 +349,10 @@ contains
     integer, intent(out) :: cut
     logical, intent(out) :: evaluated
     logical :: ok
-    b = B_FORBIDDEN
+    b = pb%b_forbidden
     t = 0.0_dp
     evaluated = .false.
-    if (successor_unreachable(w_next)) then
+    if (successor_unreachable(pb, w_next)) then
       cut = CUT_UNREACHABLE
     else if (descent_forbidden(h1, h2, alt_next)) then
       cut = CUT_DESCENT
@@ -280,6 +360,8 @@ contains
       cut = CUT_DECELERATION
     else if (.not. climb_allowed(pb, k, h1, h2)) then
       cut = CUT_GRADIENT
+    else if (outside_envelope(pb, k - 1, h1, v1, rho1) .or. outside_envelope(pb, k, h2, v2, rho2)) then
+      cut = CUT_ENVELOPE
     else
       call move_burn(pb, k, h1, v1, rho1, hw1, h2, v2, rho2, hw2, w_next, b, t, ok)
       if (.not. ok) then
@@ -287,9 +369,14 @@ contains
       else
         evaluated = .true.
         cut = 0
-        if (over_max_flow(pb, h1, h2, b, t)) then
+        if (pb%engine == ENGINE_POLAR_JET) then
+          if (over_max_thrust(pb, k, h1, v1, rho1, h2, v2, rho2, w_next, t)) then
+            cut = CUT_MAX_THRUST
+            b = pb%b_forbidden
+          end if
+        else if (over_max_flow(pb, h1, h2, b, t)) then
           cut = CUT_MAX_FLOW
-          b = B_FORBIDDEN
+          b = pb%b_forbidden
         end if
       end if
     end if

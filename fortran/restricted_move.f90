@@ -7,10 +7,12 @@
 !> (fp_ridge); the moves are fp_problem's move model (move_burn, the step 2a predicates,
 !> move_objective), the weather taken at the diagonals' distances (fp_route_weather).
 module fp_restricted_move
-  use fp_kinds, only: dp, B_FORBIDDEN
+  use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, set_error
   use fp_problem, only: problem, i8, node_conditions, move_burn, move_objective, over_max_flow, &
-    climb_allowed, descent_forbidden, deceleration_forbidden, successor_unreachable
+    climb_allowed, descent_forbidden, deceleration_forbidden, successor_unreachable, over_max_thrust, &
+    outside_envelope
+  use fp_aircraft, only: ENGINE_POLAR_JET
   use fp_ridge, only: NRIDGE, ridge_altitude, ridge_velocity
   implicit none
   private
@@ -112,7 +114,7 @@ contains
       end do
     end do
     evals = 0
-    w = B_FORBIDDEN
+    w = pb%b_forbidden
     mv = 0
     alt = 1
     vel = 1
@@ -126,7 +128,7 @@ contains
           if (s == MOVE_K) a2 = a + 1
           if (s == MOVE_P) b2 = b + 1
           if (a2 > nk .or. b2 > np) cycle
-          if (successor_unreachable(w(a2, b2))) cycle                                 ! 2a(5)
+          if (successor_unreachable(pb, w(a2, b2))) cycle                                 ! 2a(5)
           if (constrained) then
             if (descent_forbidden(h(a, b), h(a2, b2), alt(a2, b2))) cycle            ! 2a(2), F-16
             if (deceleration_forbidden(v(a, b), v(a2, b2), vel(a2, b2))) cycle       ! 2a(3), F-16
@@ -137,7 +139,11 @@ contains
           if (.not. ok) cycle
           evals = evals + 1
           if (constrained) then                                                       ! 2a(1), F-23
-            if (over_max_flow(pb, h(a, b), h(a2, b2), bn, t)) cycle
+            if (over_max_flow(pb, h(a, b), h(a2, b2), bn, t) .and. pb%engine /= ENGINE_POLAR_JET) cycle
+            if (over_max_thrust(pb, id + 1, h(a, b), v(a, b), rho(a, b), h(a2, b2), v(a2, b2), rho(a2, b2), &
+              w(a2, b2), t)) cycle                                                    ! 2a(1), F-76
+            if (outside_envelope(pb, id, h(a, b), v(a, b), rho(a, b)) .or. &
+              outside_envelope(pb, id + 1, h(a2, b2), v(a2, b2), rho(a2, b2))) cycle  ! F-74
           end if
           cand = move_objective(pb, bn, t) + w(a2, b2)
           if (cand < w(a, b)) then                      ! ties keep the I_k move

@@ -9,7 +9,7 @@ module fp_route_weather
   use fp_aircraft, only: NAC
   use fp_weather, only: NCOEF, fit_waypoints, coefficients_at
   use fp_matrix, only: strictly_increasing
-  use fp_problem, only: problem, apply_mode
+  use fp_problem, only: problem, apply_mode, set_aircraft
   implicit none
   private
 
@@ -51,9 +51,8 @@ contains
     call fit_waypoints(wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, wpcoef, status, message)
     if (status /= FP_OK) return
 
-    pb%engine = engine
+    call set_aircraft(pb, engine, ac)
     pb%mode = mode
-    pb%ac = ac
     pb%p = p
     pb%climb_gradient = climb_gradient
     allocate (pb%d(p), pb%coef(NCOEF, p), pb%course_out(p), pb%course_in(p))

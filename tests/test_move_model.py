@@ -70,6 +70,10 @@ CASES = {
         flights.synthetic(16, 10, 20, seed=1, mode="report", title="PISTON"),
         aircraft=load_aircraft("cessna_421c"), service_ceiling=25000.0, landing_weight=6000.0,
         departure_velocity=150.0, arrival_velocity=150.0),
+    # issue 11: the polar jet (its drag, thrust limit and envelope) and the fitted turbojet
+    "b767 polar jet 1000 nmi": load_flight(FIXTURES / "flights" / "b767_1000nmi.toml"),
+    "b767 fitted turbojet 1000 nmi": dataclasses.replace(
+        load_flight(FIXTURES / "flights" / "b767_1000nmi.toml"), aircraft=load_aircraft("b767_300er_mitre")),
 }
 
 
@@ -78,7 +82,10 @@ def test_inner_loop_gives_the_move_models_burn_on_every_move(name):
     compared, mismatched, burn_rel, time_abs, (m, n, p) = move_model_check(CASES[name])
     assert mismatched == 0            # the same moves have a ground speed
     assert time_abs == 0.0            # the same time, bit for bit
-    assert burn_rel <= BURN_REL       # the same burn, to rounding
+    # The fitted turbojet has no idle floor (WFIDLE = 0, F-78): in a descent its F_n is the
+    # small difference of the drag and the potential-energy term, whose rounding (a few units of
+    # 2^-52 of the terms) is then a larger fraction of the burn (measured 3.3e-12).
+    assert burn_rel <= (1e-10 if "fitted turbojet" in name else BURN_REL)   # the same burn, to rounding
     if name.startswith("jet"):
         assert 0 < compared < _moves(m, n, p)   # some moves have no ground speed, all others compared
     else:

@@ -29,7 +29,7 @@ __all__ = ["Aircraft", "load_aircraft", "ENGINES", "CONSTANT_NAMES", "available_
 _api = _wrapped.Fuelplan_Api
 
 #: Engine forms of Appendix A and the core's codes for them (fortran/aircraft.f90).
-ENGINES = {"turbojet": 1, "turboprop": 2, "piston": 3}
+ENGINES = {"turbojet": 1, "turboprop": 2, "piston": 3, "polar_jet": 4}
 _PHASES = ("TAKEOFF", "CLIMB", "CRUISE")
 
 
@@ -58,7 +58,9 @@ class Aircraft:
     name : str
         The aircraft's name, as its file gives it.
     engine : str
-        ``"turboprop"``, ``"piston"`` (turbocharged piston) or ``"turbojet"``.
+        ``"turboprop"``, ``"piston"`` (turbocharged piston), ``"turbojet"`` (Appendix A.1), or
+        ``"polar_jet"``: the B767-300ER model of Franco et al. (compressible drag polar, thrust
+        and SFC laws, in SI; fortran/jet_model.f90).
     constants : dict
         Every constant under its printed name; the polynomial rows as ``A1_TAKEOFF`` ...
     source : str
@@ -92,6 +94,7 @@ class Aircraft:
                 ac[idx - 1] = float(self.constants[name])
             elif _api.aircraft_constant_required(code, idx):
                 raise AircraftError(f"{name}: missing aircraft constant for a {self.engine} aircraft")
+        check_status(*_api.aircraft_derive(code, ac))
         status, message = _api.check_aircraft(code, ac)
         check_status(status, message)
         ac.setflags(write=False)
@@ -100,6 +103,12 @@ class Aircraft:
     @property
     def engine_code(self) -> int:
         return ENGINES[self.engine]
+
+    @property
+    def w_unreachable(self) -> float:
+        """Step 2a(5)'s threshold (lb): the file's WUNREACH, else the report's 90,000 (F-76)."""
+        w = float(self.ac[CONSTANT_NAMES.index("WUNREACH")])
+        return w if w > 0.0 else 90000.0
 
     def __getitem__(self, name: str) -> float:
         return float(self.ac[CONSTANT_NAMES.index(name)])

@@ -95,6 +95,15 @@ def _cmd_plan(args) -> int:
         doc = export.plan_json(result)
         if tail:
             doc["tail_correction"] = tail.as_json()
+        if flight.aircraft.engine == "polar_jet" or flight.aircraft["MMO"] > 0 or flight.aircraft["VMO"] > 0:
+            # a jet's plan adds each node's Mach and CAS (kt); the report's aircraft keep the
+            # schema of replay --json
+            from .compare_aircraft import path_speeds
+
+            mach, cas = path_speeds(result.pressure_altitude, result.tas)
+            for k, node in enumerate(doc["path"]):
+                node["mach"] = round(float(mach[k]), 5)
+                node["cas_kt"] = round(float(cas[k]), 4)
         print(json.dumps(doc, indent=1))
     elif args.csv:
         print(export.plan_csv(result), end="")
@@ -368,6 +377,67 @@ _PLANE_HELP = (f"the restricted-move plane of Section 7, NKxNP nodes or N for Nx
                f"(default {PLANE[0]}x{PLANE[1]})")
 
 
+def _cmd_performance(args) -> int:
+    from . import export, report
+    from .aircraft import load_aircraft
+    from .fuel import FPS_PER_KT
+    from .performance import grid_rows
+
+    aircraft = load_aircraft(args.aircraft)
+    fps = FPS_PER_KT if args.nmi_ft is None else args.nmi_ft / 3600.0
+    rows = grid_rows(aircraft, args.weight, args.altitude, args.mach, args.tas, fps_per_kt=fps)
+    if args.json:
+        print(json.dumps(export.performance_json(rows), indent=1))
+    else:
+        print(report.performance_report(aircraft, rows), end="")
+    return 0
+
+
+def _cmd_compare_aircraft(args) -> int:
+    from . import export, report
+    from .aircraft import load_aircraft
+    from .compare_aircraft import compare_aircraft
+    from .flightfile import load_flight
+
+    flight = load_flight(args.flight)
+    result = compare_aircraft(flight, load_aircraft(args.aircraft))
+    if args.json:
+        print(json.dumps(export.aircraft_comparison_json(result), indent=1))
+    else:
+        print(report.aircraft_comparison_report(result), end="")
+    return 0
+
+
+def _cmd_fit_turbojet(args) -> int:
+    from pathlib import Path
+
+    from . import export, report
+    from .aircraft import Aircraft, load_aircraft
+    from .turbojet_fit import Envelope, accuracy_rows, fit_turbojet, fitted_aircraft, mach_grid
+
+    b767 = load_aircraft(args.aircraft)
+    env = Envelope()
+    kw = {}
+    if args.mach_max is not None:
+        kw["machs"] = tuple(mach_grid(args.mach_max))
+    if args.cl_max is not None:
+        kw["cl_max"] = args.cl_max
+    if args.alt_max is not None:
+        kw["altitudes_ft"] = tuple(h for h in env.altitudes_ft if h <= args.alt_max)
+    env = dataclasses.replace(env, **kw)
+    result = fit_turbojet(b767, env)
+    text = export.turbojet_toml(result)
+    if args.toml:
+        Path(args.toml).write_text(text)
+        fitted = Aircraft.from_toml(args.toml)
+    else:
+        fitted = fitted_aircraft(text)
+    print(report.turbojet_fit_report(result, accuracy_rows(b767, fitted, result)), end="")
+    if args.toml:
+        print(f"  wrote {args.toml}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuelplan",
@@ -431,6 +501,47 @@ def build_parser() -> argparse.ArgumentParser:
                    help="draw both profiles on one picture (.png or .svg; needs fuelplan[plot])")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON")
     p.set_defaults(func=_cmd_compare)
+
+    p = sub.add_parser("performance", help="level-flight performance table of an aircraft (ISA)",
+                       description="Level, unaccelerated flight at ISA: fuel flow (lb/h), drag (lbf), maximum "
+                       "thrust (lbf) and fuel flow (lb/h), TAS, CAS (kt), Mach, C_L and specific range (nmi/lb), "
+                       "at every altitude with every Mach number (or TAS).")
+    p.add_argument("aircraft", help="a shipped aircraft (king_air_200, cessna_421c, b767_300er, "
+                   "b767_300er_mitre) or an aircraft .toml file")
+    p.add_argument("--weight", type=float, metavar="LB", help="aircraft weight, lb (default: MTOW)")
+    p.add_argument("--altitude", type=float, nargs="+", metavar="FT", help="ISA altitudes, ft")
+    speed = p.add_mutually_exclusive_group()
+    speed.add_argument("--mach", type=float, nargs="+", metavar="M", help="Mach numbers")
+    speed.add_argument("--tas", type=float, nargs="+", metavar="KT", help="true airspeeds, kt")
+    p.add_argument("--nmi-ft", type=float, metavar="FT", help="the nautical mile (ft) the report's forms take "
+                   "for the knot: 6076.1155 (default, the planner's) or 6080 (Table B-2's, fidelity F-01)")
+    p.add_argument("--json", action="store_true", help="print a JSON list of rows (altitude_ft, tas_kt, mach, "
+                   "cas_kt, weight_lb, fuel_flow_lb_h, specific_range_nmi_per_lb, ...)")
+    p.set_defaults(func=_cmd_performance)
+
+    p = sub.add_parser("compare-aircraft", help="one flight planned with two aircraft files, each along both paths",
+                       description="Plan the flight with its aircraft (A) and with another (B), then fly each "
+                       "along the other's optimum path (Section 5's update of every node): the profiles with "
+                       "Mach and CAS, and the fuel (lb) of both models along the same path.")
+    p.add_argument("flight", help="the flight file, e.g. fixtures/flights/b767_1000nmi.toml")
+    p.add_argument("aircraft", help="the other aircraft (shipped name or .toml), e.g. b767_300er_mitre")
+    p.add_argument("--json", action="store_true", help="print both paths and fuels as JSON")
+    p.set_defaults(func=_cmd_compare_aircraft)
+
+    p = sub.add_parser("fit-turbojet", help="fit the report's turbojet form to the B767-300ER model",
+                       description="Determine the turbojet constants of CR-3533 Appendix A.1 (K1, K2, K7..K14, "
+                       "A1..A5, WFIDLE) from the Franco et al. B767-300ER model by least squares over a stated "
+                       "envelope, and print the accuracy table in the layout of Table B-2 (lb/h).")
+    p.add_argument("--aircraft", default="b767_300er", help="the polar-jet aircraft (default b767_300er)")
+    p.add_argument("--toml", metavar="FILE", help="write the fitted aircraft file, e.g. "
+                   "fixtures/aircraft/b767_300er_mitre.toml")
+    p.add_argument("--mach-max", type=float, metavar="M", help="highest Mach of the grid (default 0.80; grid "
+                   "from 0.50 in steps of 0.02)")
+    p.add_argument("--cl-max", type=float, metavar="CL", help="highest lift coefficient kept (default 0.6)")
+    p.add_argument("--alt-max", type=float, metavar="FT", help="highest altitude of the grid, ft (default 40000; "
+                   "grid from 10000 in steps of 2000)")
+    p.set_defaults(func=_cmd_fit_turbojet)
+
 
     from .section7 import HANDBOOK_TABLE
 

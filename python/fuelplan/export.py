@@ -7,12 +7,14 @@ from __future__ import annotations
 import csv
 import io
 
+from .compare_aircraft import path_speeds
 from .flight import Plan
 from .review import Review, nmi_per_lb
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
+from .turbojet_fit import accuracy_pct as _pct, summary as _summary
 
 __all__ = ["plan_json", "plan_csv", "restricted_json", "restricted_csv", "method_comparison_json",
-           "ridge_toml", "review_json"]
+           "ridge_toml", "review_json", "performance_json", "turbojet_toml", "aircraft_comparison_json"]
 
 COLUMNS = ["node", "distance_nmi", "altitude_node", "velocity_node", "density_altitude_ft",
            "pressure_altitude_ft", "tas_kt", "weight_lb", "iop", "iflag", "segment_burn_lb",
@@ -154,3 +156,76 @@ def review_json(r: Review) -> dict:
         "observations": r.observations, "replan_error": r.replan_error, "fuel_factor": r.fuel_factor,
         "legs": [leg(x) for x in r.legs],
     }
+# ---- issue 11: the jet ------------------------------------------------------------------------
+
+def performance_json(rows) -> list[dict]:
+    out = []
+    for r in rows:
+        out.append({"altitude_ft": r.altitude_ft, "tas_kt": round(r.tas_kt, 4), "mach": round(r.mach, 5),
+                    "cas_kt": round(r.cas_kt, 4), "weight_lb": r.weight_lb,
+                    "fuel_flow_lb_h": round(r.fuel_flow_lb_h, 4), "drag_lbf": round(r.drag_lbf, 4),
+                    "max_thrust_lbf": round(r.max_thrust_lbf, 4),
+                    "max_fuel_flow_lb_h": round(r.max_fuel_flow_lb_h, 4), "cl": round(r.cl, 5),
+                    "specific_range_nmi_per_lb": round(r.specific_range_nmi_per_lb, 6),
+                    "limit": r.limit or None})
+    return out
+
+
+_TURBOJET_KEYS = ["SW", "K1", "K2", "K7", "K8", "K9", "K10", "K11", "K12", "K13", "K14",
+                  "GU1", "GU2", "GU3", "GD1", "GD2", "GD3", "GD4", "FDM1", "FDM2", "FDM3", "WFIDLE",
+                  "L1", "L2", "L3", "L4", "VNE", "VS", "MTOW", "OEW", "VMO", "MMO", "HMAX", "WUNREACH"]
+
+_NOTES = {
+    "SW": "ft^2, S_REF 283.3 m^2 / 0.3048^2",
+    "K1": "C_D = K1 + K2 C_L^2, least squares of the relative drag error",
+    "K7": "LAM1 threshold, lbf" , "K8": "LAM1 slope", "K9": "LAM1 intercept, lb/s",
+    "K10": "A = K10 e^(K11 V_T) + K12 h^2 + K13 h + K14, lbf s/lb", "K11": "s/ft (V_T in ft/s)",
+    "K12": "1/ft^2", "K13": "1/ft", "GD4": "R1 = R2 = 1: the B767 model has no flap or gear drag",
+    "WFIDLE": "lb/s, the B767 file's (F-78)", "VNE": "kt TAS, highest of VMO/MMO (this MMO) below HMAX",
+    "VS": "kt TAS, the B767 file's", "MTOW": "lb", "OEW": "lb", "VMO": "kt CAS",
+    "MMO": "the fit's highest Mach: the form has no drag rise (F-79)", "HMAX": "ft", "WUNREACH": "lb (F-76)",
+}
+
+
+def turbojet_toml(result) -> str:
+    """The fitted aircraft as an aircraft file (the layout of fixtures/aircraft/*.toml)."""
+    c = result.constants
+    env = result.envelope
+    lines = [
+        "# The report's turbojet form (NASA CR-3533 Appendix A.1, Figures A-1/A-3) fitted to the",
+        "#   Boeing 767-300ER model of Franco, Valenzuela and Rivas (fixtures/aircraft/b767_300er.toml)",
+        "#   by `fuelplan fit-turbojet` (fortran/turbojet_fit.f90; the method: docs/fidelity.md F-77).",
+        "#   GENERATED: do not edit by hand; run the command again.",
+        f"# Envelope of the fit: {env.describe()}.",
+        f"# Maximum-flow rows: c T_M along takeoff M {env.schedule[0]:g}; climb {env.schedule[1]:g} kt CAS"
+        f" / M {env.schedule[2]:g}; cruise {env.schedule[3]:g} kt CAS / M {env.schedule[4]:g}; 0 ft to HMAX.",
+        f"# Accuracy over the fit's {int(result.used.sum())} points (fuelplan fit-turbojet prints the table):"
+        f" fuel flow % SD {_summary(_pct(result))['sd']:.2f}; the F_n/W_f form alone {result.a_sd_pct:.3f}%.",
+        'name = "Boeing 767-300ER, the report\'s turbojet form fitted to the Franco et al. model"',
+        'engine = "turbojet"',
+        'source = "fuelplan fit-turbojet (CR-3533 Appendix A.1 form, B767-300ER model of Franco et al.)"',
+        "",
+        "[constants]",
+    ]
+    for key in _TURBOJET_KEYS:
+        note = _NOTES.get(key)
+        lines.append(f"{key} = {c[key]!r}" + (f"    # {note}" if note else ""))
+    for phase in ("takeoff", "climb", "cruise"):
+        lines += ["", f"[max_fuel_flow.{phase}]    # lb/s, h in ft"]
+        for i in range(1, 6):
+            lines.append(f"A{i} = {c[f'A{i}_{phase.upper()}']!r}")
+    return "\n".join(lines) + "\n"
+
+
+
+def aircraft_comparison_json(c) -> dict:
+    def path(p):
+        mach, cas = path_speeds(p.pressure_altitude, p.tas)
+        return [{"distance_nmi": float(p.distance_nodes[k]), "pressure_altitude_ft": float(p.pressure_altitude[k]),
+                 "tas_kt": float(p.tas[k]), "mach": float(mach[k]), "cas_kt": float(cas[k])}
+                for k in range(len(p.distance_nodes))]
+    return {"flight": c.flight.title,
+            "a": {"aircraft": c.first.flight.aircraft.name, "fuel_lb": c.fuel(c.first), "path": path(c.first),
+                  "b_fuel_along_lb": c.fuel(c.second_on_first)},
+            "b": {"aircraft": c.second.flight.aircraft.name, "fuel_lb": c.fuel(c.second), "path": path(c.second),
+                  "a_fuel_along_lb": c.fuel(c.first_on_second)}}

@@ -47,10 +47,10 @@ def freeze_arrays(obj) -> None:
             object.__setattr__(obj, f.name, readonly(value))
 
 
-def unreachable_as_nan(W: np.ndarray) -> np.ndarray:
+def unreachable_as_nan(W: np.ndarray, threshold: float = W_UNREACHABLE) -> np.ndarray:
     """A read-only copy of a node-weight array with every unreachable node (W above
-    :data:`W_UNREACHABLE`, the core's sentinel) as NaN."""
-    return readonly(np.where(W > W_UNREACHABLE, np.nan, W))
+    :data:`W_UNREACHABLE`, the core's sentinel, or the aircraft's threshold, F-76) as NaN."""
+    return readonly(np.where(W > threshold, np.nan, W))
 
 
 def _option_layout() -> tuple[str, ...]:
@@ -248,7 +248,7 @@ class Plan:
     altitude_nodes: np.ndarray   #: H_i, density altitude ft
     velocity_nodes: np.ndarray   #: V_j, kt
     distance_nodes: np.ndarray   #: D_k, nmi
-    W: np.ndarray                #: W(i,j,k), lb; above 90,000 where unreachable
+    W: np.ndarray                #: W(i,j,k), lb; above 90,000 (the aircraft's WUNREACH) where unreachable
     IOP: np.ndarray              #: OH*100 + OV
     IFLAG: np.ndarray            #: ALT*10 + VEL
     altitude_index: np.ndarray   #: OH along the optimum path, from 1
@@ -269,8 +269,9 @@ class Plan:
 
     @property
     def node_weight(self) -> np.ndarray:
-        """W(i,j,k) (lb), NaN where the node cannot be reached (the core's sentinel)."""
-        return unreachable_as_nan(self.W)
+        """W(i,j,k) (lb), NaN where the node cannot be reached (the core's sentinel: 90,000 lb,
+        or the aircraft's WUNREACH, F-76)."""
+        return unreachable_as_nan(self.W, self.flight.aircraft.w_unreachable)
 
     @property
     def departure_weight(self) -> float:

@@ -11,14 +11,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from .compare_aircraft import path_speeds
 from .flight import Flight, Plan, UpdatedPath
 from .review import Review, nmi_per_lb
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
+from .turbojet_fit import summary as _fit_summary
 from .winds import Bulletin
 
 __all__ = ["waypoint_echo", "node_lists", "results", "path_fuel_burn", "updated_path", "full_report",
            "restricted_report", "method_comparison_report", "ridge_fit_report", "winds_report",
-           "review_report"]
+           "review_report", "performance_report", "turbojet_fit_report", "speeds_section",
+           "aircraft_comparison_report"]
 
 
 def waypoint_echo(flight: Flight) -> list[str]:
@@ -93,6 +96,7 @@ def full_report(plan: Plan) -> str:
              f"MODE {f.mode}  AIRCRAFT {f.aircraft.name}",
              f"LANDING GROSS WEIGHT={f.landing_weight:.1f}"]
     lines += waypoint_echo(f) + node_lists(plan) + results(plan) + path_fuel_burn(plan)
+    lines += speeds_section(plan)
     if plan.updated is not None:
         lines += updated_path(plan, plan.updated)
     lines += ["", f"FUEL-BURN EVALUATIONS {plan.burn_evaluations}"]
@@ -245,3 +249,85 @@ def review_report(r: Review) -> str:
                    f"(re-plan - plan) {r.conditions_fuel_lb:+.1f} lb, the flying (actual - re-plan) "
                    f"{r.flying_fuel_lb:+.1f} lb")
     return "\n".join(out) + "\n"
+# ---- issue 11: the jet (performance table, turbojet fit, two aircraft on one flight) --------
+
+def performance_report(aircraft, rows) -> str:
+    lines = [f"LEVEL-FLIGHT PERFORMANCE  {aircraft.name}  (ISA, thrust = drag)",
+             f"  weight {rows[0].weight_lb:,.0f} lb" if rows else "",
+             "   ALT ft  TAS kt  CAS kt   MACH   C_L  FUEL lb/h  DRAG lbf  MAX THRUST lbf  MAX FLOW lb/h"
+             "  SR nmi/lb  LIMIT"]
+    for r in rows:
+        lines.append(f"  {r.altitude_ft:7.0f} {r.tas_kt:7.1f} {r.cas_kt:7.1f} {r.mach:6.3f} {r.cl:5.3f}"
+                     f" {r.fuel_flow_lb_h:10.1f} {r.drag_lbf:9.1f} {r.max_thrust_lbf:15.1f}"
+                     f" {r.max_fuel_flow_lb_h:14.1f} {r.specific_range_nmi_per_lb:10.5f}  {r.limit}")
+    lines.append("  LIMIT: thrust = drag above the maximum thrust (the maximum fuel flow row for the"
+                 " report's forms); envelope = beyond VMO, MMO or HMAX.")
+    return "\n".join(lines) + "\n"
+
+
+
+def turbojet_fit_report(result, rows) -> str:
+    lines = ["B767-300ER TURBOJET FORM ACCURACY CHECK (the layout of NASA CR-3533 Table B-2)",
+             f"  envelope: {result.envelope.describe()}",
+             "  FB_REF: the B767 model's fuel flow c D (Franco et al. eq. (11)-(16)), lb/h;",
+             "  FB_CAL: the fitted turbojet form's (Figure A-1), lb/h; Delta = FB_REF - FB_CAL;"
+             " % = Delta / FB_REF x 100",
+             "       H      V    MACH        W    C_L    FB_REF    FB_CAL    Delta      %"]
+    for r in rows:
+        lines.append(f"  {r.altitude_ft:6.0f} {r.tas_kt:6.1f} {r.mach:7.3f} {r.weight_lb:8.0f} {r.cl:6.3f}"
+                     f" {r.fb_ref:9.1f} {r.fb_cal:9.1f} {r.delta:8.1f} {r.pct:6.2f}")
+    s = _fit_summary([r.pct for r in rows])
+    lines += [f"  Mean = {s['mean']:.2f}%   Standard Deviation = {s['sd']:.2f}%   Variance = {s['variance']:.2f}%"
+              f"   (largest |%| {s['max_abs']:.2f}, {s['n']} points)",
+              f"  The F_n/W_f form alone (A against 1/(g0 c)): SD {result.a_sd_pct:.3f}%",
+              f"  LAM1: SD {result.lam_sd_pct[0]:.3f}% without, {result.lam_sd_pct[1]:.3f}% with the least-squares "
+              f"K8 F_n + K9 ({'kept' if result.constants['K7'] == 0.0 else 'left out: K7 above any thrust'})"]
+    c = result.constants
+    lines.append("  K1 = %r  K2 = %r  K7 = %r  K8 = %r  K9 = %r" % (c["K1"], c["K2"], c["K7"], c["K8"], c["K9"]))
+    lines.append("  K10 = %r  K11 = %r  K12 = %r  K13 = %r  K14 = %r"
+                 % (c["K10"], c["K11"], c["K12"], c["K13"], c["K14"]))
+    return "\n".join(lines) + "\n"
+
+
+
+def speeds_section(p) -> list[str]:
+    """The optimum path's speeds: TAS, Mach and CAS at each node (``fuelplan plan``)."""
+    mach, cas = path_speeds(p.pressure_altitude, p.tas)
+    lines = ["", "OPTIMUM PATH SPEEDS", "", "NODE     DIS.       ALT.  V(KTAS)   MACH  V(KCAS)"]
+    for k in range(len(p.distance_nodes)):
+        lines.append(f"{k + 1:4d} {p.distance_nodes[k]:8.2f} {p.pressure_altitude[k]:10.2f} {p.tas[k]:8.2f}"
+                     f" {mach[k]:6.3f} {cas[k]:8.2f}")
+    return lines
+
+
+
+def _profile(title: str, d, hp, tas, burn) -> list[str]:
+    mach, cas = path_speeds(hp, tas)
+    lines = [title, "  NODE     DIS.       ALT.  V(KTAS)   MACH  V(KCAS)   BURN TO NEXT (lb)"]
+    for k in range(len(d)):
+        b = f"{burn[k]:10.2f}" if k < len(burn) else ""
+        lines.append(f"  {k + 1:4d} {d[k]:8.2f} {hp[k]:10.2f} {tas[k]:8.2f} {mach[k]:6.3f} {cas[k]:8.2f}   {b}")
+    return lines
+
+
+def aircraft_comparison_report(c) -> str:
+    a, b = c.first.flight.aircraft, c.second.flight.aircraft
+    d = c.first.distance_nodes
+    f1, f2 = c.fuel(c.first), c.fuel(c.second)
+    f21, f12 = c.fuel(c.second_on_first), c.fuel(c.first_on_second)
+    lines = [f"FLIGHT {c.flight.title}: {d[-1]:.0f} nmi, landing weight {c.flight.landing_weight:,.0f} lb",
+             f"  A: {a.name}", f"  B: {b.name}", ""]
+    lines += _profile("A's optimum path (A's burns)", d, c.first.pressure_altitude, c.first.tas, c.first.segment_burn)
+    lines += [""]
+    lines += _profile("B's optimum path (B's burns)", d, c.second.pressure_altitude, c.second.tas,
+                      c.second.segment_burn)
+    lines += ["", "FUEL (lb)                      A model      B model     B - A      %",
+              f"  along A's optimum path    {f1:11.1f}  {f21:11.1f}  {f21 - f1:+8.1f}  {100 * (f21 - f1) / f1:+6.2f}",
+              f"  along B's optimum path    {f12:11.1f}  {f2:11.1f}  {f2 - f12:+8.1f}  {100 * (f2 - f12) / f12:+6.2f}",
+              f"  each its own optimum      {f1:11.1f}  {f2:11.1f}  {f2 - f1:+8.1f}  {100 * (f2 - f1) / f1:+6.2f}",
+              "  (along a path: Section 5's update of every node, from that plan's departure weight; "
+              "time (h): "
+              f"A's path {c.first.segment_time.sum() / 3600:.3f}, B's path {c.second.segment_time.sum() / 3600:.3f})"]
+    return "\n".join(lines) + "\n"
+
+

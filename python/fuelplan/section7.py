@@ -185,7 +185,7 @@ class RestrictedPlan:
     @property
     def node_weight(self) -> np.ndarray:
         """W(I_k, I_p) (lb), NaN where the node cannot be reached (the core's sentinel)."""
-        return unreachable_as_nan(self.W)
+        return unreachable_as_nan(self.W, self.flight.aircraft.w_unreachable)
 
     @property
     def departure_weight(self) -> float:
