@@ -19,6 +19,7 @@ import numpy as np
 from . import _wrapped
 from .aircraft import CONSTANT_NAMES, Aircraft, load_aircraft
 from .errors import check_status
+from .flight import freeze_arrays
 from .performance import performance
 
 __all__ = ["Envelope", "FitResult", "fit_turbojet", "accuracy_rows", "accuracy_pct", "summary", "AccuracyRow",
@@ -49,7 +50,7 @@ class Envelope:
                 "and the maximum thrust")
 
 
-@dataclass
+@dataclass(frozen=True)
 class FitResult:
     constants: dict[str, float]
     envelope: Envelope
@@ -64,6 +65,9 @@ class FitResult:
     a_sd_pct: float
     lam_sd_pct: tuple[float, float]
     source: str = field(default="")
+
+    def __post_init__(self) -> None:
+        freeze_arrays(self)
 
 
 def fit_turbojet(aircraft: Aircraft, envelope: Envelope = Envelope()) -> FitResult:
