@@ -11,8 +11,7 @@ module fp_dynamic_program
   use fp_aircraft, only: PHASE_CLIMB, PHASE_CRUISE, IX_SW, ENGINE_TURBOPROP, ENGINE_POLAR_JET
   use fp_fuel_burn, only: max_fuel_flow, idle_fuel_flow, burn_from_thrust, polar_jet_thrust
   use fp_problem, only: problem, i8, NCUT, CUT_UNREACHABLE, CUT_DESCENT, CUT_DECELERATION, &
-    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, CUT_MAX_THRUST, CUT_ENVELOPE, ground_speed, move_burn, &
-    over_max_flow, climb_allowed, evaluate_move
+    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, CUT_MAX_THRUST, CUT_ENVELOPE, climb_allowed, evaluate_move
   implicit none
   private
 
@@ -69,7 +68,7 @@ contains
         if (cut > 0) cuts(cut) = cuts(cut) + 1
         w(i, j, p - 1) = b + w(1, 1, p)
         iop(i, j, p - 1) = pack_iop(1, 1)
-        iflag(i, j, p - 1) = pack_iflag(1, 1)
+        iflag(i, j, p - 1) = pack_iflag(1, 1)                     ! FIDELITY F-27
       end do
     end do
   end subroutine step_1_last_segment
@@ -112,7 +111,7 @@ contains
     integer, allocatable :: lst(:, :, :), pos(:, :, :), mdesc(:)
     real(dp) :: wmin
     integer :: t, n, c, mwmin, nwmin
-    logical :: turboprop, polar
+    logical :: turboprop, wind_triangle, polar
 
     nm = pb%m
     nn = pb%n
@@ -123,6 +122,7 @@ contains
       jlast = 1
     end if
     turboprop = pb%engine == ENGINE_TURBOPROP
+    wind_triangle = pb%wind_triangle
     polar = pb%engine == ENGINE_POLAR_JET
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
     idle = idle_fuel_flow(pb%ac)
@@ -219,6 +219,20 @@ contains
     !$omp end parallel
 
   contains
+
+    !> fp_problem's ground_speed, here so that the compiler inlines it into the loops over m
+    !> (a call into another module would stop them vectorising); move_model_check asserts
+    !> that it gives the model's verdict and time on every move.
+    pure real(dp) function lane_ground_speed(vbar, hwbar, xw2) result(gs)
+      real(dp), intent(in) :: vbar, hwbar, xw2
+      real(dp) :: x
+      if (wind_triangle) then
+        x = vbar**2 - xw2
+        gs = merge(sqrt(max(x, 0.0_dp)) - hwbar, -1.0_dp, x > 0.0_dp)
+      else
+        gs = vbar - hwbar
+      end if
+    end function lane_ground_speed
 
     !> The optimised burn, time and ground speed of every move of the stage (the check).
     subroutine every_lane()
@@ -325,7 +339,7 @@ contains
       real(dp), intent(out) :: b, t, gs
       logical, intent(out) :: over
       real(dp) :: fn, tm, c
-      gs = ground_speed(pb, vbar, hwbar(m, i), xw2(m, i))
+      gs = lane_ground_speed(vbar, hwbar(m, i), xw2(m, i))
       t = slant(m, i) / (max(gs, tiny(1.0_dp)) * FPS_PER_KT)
       over = .false.
       if (polar) then

@@ -232,7 +232,7 @@ contains
       return
     end if
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
-    t = sqrt(dist**2 + (h2 - h1)**2) / (gs * FPS_PER_KT)
+    t = sqrt(dist**2 + (h2 - h1)**2) / (gs * FPS_PER_KT)             ! FIDELITY F-13
     if (pb%engine == ENGINE_POLAR_JET) then
       b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
         pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g, segment_temperature(pb, k, h1, h2))
@@ -240,7 +240,7 @@ contains
       b = segment_burn(pb%engine, h1, h2, v1, v2, t, w, 0.5_dp * (rho1 + rho2), 1.0_dp, 1.0_dp, &
         pb%ac, FPS_PER_KT, pb%ke_fps_per_kt, pb%ke_g)
     end if
-    b = max(b, idle_fuel_flow(pb%ac) * t)
+    b = max(b, idle_fuel_flow(pb%ac) * t)                            ! FIDELITY F-14
   end subroutine move_burn
 
   !> The mean temperature (deg F) of the segment from h1 at node k-1 to h2 at node k (Section
@@ -283,7 +283,7 @@ contains
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: h1, h2, b, t
     integer :: phase
-    phase = merge(PHASE_CLIMB, PHASE_CRUISE, h2 > h1)
+    phase = merge(PHASE_CLIMB, PHASE_CRUISE, h2 > h1)                ! FIDELITY F-23
     over_max_flow = b / t > max_fuel_flow(0.5_dp * (h1 + h2), phase, pb%ac)
   end function over_max_flow
 

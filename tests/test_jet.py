@@ -233,7 +233,7 @@ def test_fit_constants_are_the_least_squares_optimum(fit):
 
 
 def test_shipped_mitre_file_is_what_the_fit_writes(fit):
-    from fuelplan.turbojet_fit import aircraft_toml
+    from fuelplan.export import turbojet_toml
 
     _, result, _ = fit
-    assert aircraft_toml(result) == (FIXTURES / "aircraft" / "b767_300er_mitre.toml").read_text()
+    assert turbojet_toml(result) == (FIXTURES / "aircraft" / "b767_300er_mitre.toml").read_text()

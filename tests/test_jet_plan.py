@@ -137,6 +137,10 @@ def test_the_threshold_of_2a5_is_the_aircrafts():
         plan(dataclasses.replace(f, aircraft=gaish))
     # the King Air keeps 90,000 (its file has no WUNREACH)
     assert fuelplan.load_aircraft("king_air_200")["WUNREACH"] == 0.0
+    assert fuelplan.load_aircraft("king_air_200").w_unreachable == 90000.0
+    # the B767's fuel to destination is a number at the reachable nodes, not NaN everywhere
+    p = plan(f)
+    assert p.fuel_to_destination[0, 0, 0] == pytest.approx(p.departure_weight - 300000.0)
 
 
 def test_a_move_above_the_maximum_thrust_is_forbidden():

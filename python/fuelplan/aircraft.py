@@ -104,6 +104,12 @@ class Aircraft:
     def engine_code(self) -> int:
         return ENGINES[self.engine]
 
+    @property
+    def w_unreachable(self) -> float:
+        """Step 2a(5)'s threshold (lb): the file's WUNREACH, else the report's 90,000 (F-76)."""
+        w = float(self.ac[CONSTANT_NAMES.index("WUNREACH")])
+        return w if w > 0.0 else 90000.0
+
     def __getitem__(self, name: str) -> float:
         return float(self.ac[CONSTANT_NAMES.index(name)])
 

@@ -93,6 +93,8 @@ def _cmd_plan(args) -> int:
     result = plan(flight, updates=file.updates, departure_weight=file.departure_weight)
     if args.json:
         doc = export.plan_json(result)
+        if tail:
+            doc["tail_correction"] = tail.as_json()
         if flight.aircraft.engine == "polar_jet" or flight.aircraft["MMO"] > 0 or flight.aircraft["VMO"] > 0:
             # a jet's plan adds each node's Mach and CAS (kt); the report's aircraft keep the
             # schema of replay --json
@@ -102,8 +104,6 @@ def _cmd_plan(args) -> int:
             for k, node in enumerate(doc["path"]):
                 node["mach"] = round(float(mach[k]), 5)
                 node["cas_kt"] = round(float(cas[k]), 4)
-        if tail:
-            doc["tail_correction"] = tail.as_json()
         print(json.dumps(doc, indent=1))
     elif args.csv:
         print(export.plan_csv(result), end="")
@@ -378,38 +378,64 @@ _PLANE_HELP = (f"the restricted-move plane of Section 7, NKxNP nodes or N for Nx
 
 
 def _cmd_performance(args) -> int:
+    from . import export, report
     from .aircraft import load_aircraft
     from .fuel import FPS_PER_KT
-    from .performance import cli_rows, format_table, rows_json
+    from .performance import grid_rows
 
     aircraft = load_aircraft(args.aircraft)
     fps = FPS_PER_KT if args.nmi_ft is None else args.nmi_ft / 3600.0
-    rows = cli_rows(aircraft, args.weight, args.altitude, args.mach, args.tas, fps_per_kt=fps)
+    rows = grid_rows(aircraft, args.weight, args.altitude, args.mach, args.tas, fps_per_kt=fps)
     if args.json:
-        print(json.dumps(rows_json(rows), indent=1))
+        print(json.dumps(export.performance_json(rows), indent=1))
     else:
-        print(format_table(aircraft, rows), end="")
+        print(report.performance_report(aircraft, rows), end="")
     return 0
 
 
 def _cmd_compare_aircraft(args) -> int:
+    from . import export, report
     from .aircraft import load_aircraft
-    from .compare_aircraft import compare_aircraft, comparison_json, format_comparison
+    from .compare_aircraft import compare_aircraft
     from .flightfile import load_flight
 
     flight = load_flight(args.flight)
     result = compare_aircraft(flight, load_aircraft(args.aircraft))
     if args.json:
-        print(json.dumps(comparison_json(result), indent=1))
+        print(json.dumps(export.aircraft_comparison_json(result), indent=1))
     else:
-        print(format_comparison(result), end="")
+        print(report.aircraft_comparison_report(result), end="")
     return 0
 
 
 def _cmd_fit_turbojet(args) -> int:
-    from .turbojet_fit import cli
+    from pathlib import Path
 
-    return cli(args)
+    from . import export, report
+    from .aircraft import Aircraft, load_aircraft
+    from .turbojet_fit import Envelope, accuracy_rows, fit_turbojet, fitted_aircraft, mach_grid
+
+    b767 = load_aircraft(args.aircraft)
+    env = Envelope()
+    kw = {}
+    if args.mach_max is not None:
+        kw["machs"] = tuple(mach_grid(args.mach_max))
+    if args.cl_max is not None:
+        kw["cl_max"] = args.cl_max
+    if args.alt_max is not None:
+        kw["altitudes_ft"] = tuple(h for h in env.altitudes_ft if h <= args.alt_max)
+    env = dataclasses.replace(env, **kw)
+    result = fit_turbojet(b767, env)
+    text = export.turbojet_toml(result)
+    if args.toml:
+        Path(args.toml).write_text(text)
+        fitted = Aircraft.from_toml(args.toml)
+    else:
+        fitted = fitted_aircraft(text)
+    print(report.turbojet_fit_report(result, accuracy_rows(b767, fitted, result)), end="")
+    if args.toml:
+        print(f"  wrote {args.toml}")
+    return 0
 
 
 def _cmd_procedures(args) -> int:
@@ -569,6 +595,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE", help="draw the analogues of the paper's figures (.png or .svg; "
                    "needs fuelplan[plot])")
     p.set_defaults(func=_cmd_procedures)
+
 
     from .section7 import HANDBOOK_TABLE
 

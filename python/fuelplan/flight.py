@@ -47,10 +47,42 @@ def freeze_arrays(obj) -> None:
             object.__setattr__(obj, f.name, readonly(value))
 
 
-def unreachable_as_nan(W: np.ndarray) -> np.ndarray:
+def unreachable_as_nan(W: np.ndarray, threshold: float = W_UNREACHABLE) -> np.ndarray:
     """A read-only copy of a node-weight array with every unreachable node (W above
-    :data:`W_UNREACHABLE`, the core's sentinel) as NaN."""
-    return readonly(np.where(W > W_UNREACHABLE, np.nan, W))
+    :data:`W_UNREACHABLE`, the core's sentinel, or the aircraft's threshold, F-76) as NaN."""
+    return readonly(np.where(W > threshold, np.nan, W))
+
+
+def _option_layout() -> tuple[str, ...]:
+    """The names of the core's flight options array, in its order, asked of the core
+    (fortran/flight.f90's OPT_*), as aircraft._layout() asks for the aircraft constants."""
+    names = []
+    for idx in range(1, int(_api.flight_option_count()) + 1):
+        name = _api.flight_option_name(idx)
+        if isinstance(name, bytes):
+            name = name.decode()
+        names.append(name.strip())
+    return tuple(names)
+
+
+#: Name of each element of the options array the core takes for a flight's scalars.
+OPTION_NAMES: tuple[str, ...] = _option_layout()
+
+
+def _options(flight: "Flight", **extra) -> np.ndarray:
+    """The flight's scalars as the core's options array; ``extra`` sets the others by name
+    (``diagnose``, ``constrained``, ``altitude_given``, ``velocity_given``). A name the core
+    asks for and nobody gives is a KeyError: a new core input must be given here."""
+    values = {
+        "mode": MODES[flight.mode], "service_ceiling": flight.service_ceiling,
+        "departure.altitude": flight.departure_altitude, "departure.velocity": flight.departure_velocity,
+        "arrival.altitude": flight.arrival_altitude, "arrival.velocity": flight.arrival_velocity,
+        "landing_weight": flight.landing_weight, "climb_gradient": flight.climb_gradient,
+        "two_percent": flight.two_percent, "altitude_given": 0, "velocity_given": 0,
+        "diagnose": 1, "constrained": 0,
+    }
+    values.update(extra)
+    return np.array([float(values[name]) for name in OPTION_NAMES], dtype=np.float64)
 
 
 def _option_layout() -> tuple[str, ...]:
@@ -248,7 +280,7 @@ class Plan:
     altitude_nodes: np.ndarray   #: H_i, density altitude ft
     velocity_nodes: np.ndarray   #: V_j, kt
     distance_nodes: np.ndarray   #: D_k, nmi
-    W: np.ndarray                #: W(i,j,k), lb; above 90,000 where unreachable
+    W: np.ndarray                #: W(i,j,k), lb; above 90,000 (the aircraft's WUNREACH) where unreachable
     IOP: np.ndarray              #: OH*100 + OV
     IFLAG: np.ndarray            #: ALT*10 + VEL
     altitude_index: np.ndarray   #: OH along the optimum path, from 1
@@ -269,8 +301,9 @@ class Plan:
 
     @property
     def node_weight(self) -> np.ndarray:
-        """W(i,j,k) (lb), NaN where the node cannot be reached (the core's sentinel)."""
-        return unreachable_as_nan(self.W)
+        """W(i,j,k) (lb), NaN where the node cannot be reached (the core's sentinel: 90,000 lb,
+        or the aircraft's WUNREACH, F-76)."""
+        return unreachable_as_nan(self.W, self.flight.aircraft.w_unreachable)
 
     @property
     def departure_weight(self) -> float:

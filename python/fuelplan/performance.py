@@ -4,7 +4,8 @@ At ISA, in level unaccelerated flight (thrust = drag): fuel flow (lb/h), drag (l
 maximum thrust (lbf) and fuel flow (lb/h) at that speed, TAS, CAS (kt), Mach, C_L and the
 specific range (nmi/lb). The report's forms (King Air, 421C, a fitted turbojet) by Appendix A
 with ISA density; the B767-300ER of Franco et al. by its eq. (11)-(16). Everything is computed
-by the core (fortran/performance.f90, fortran/jet_model.f90).
+by the core (fortran/performance.f90, fortran/jet_model.f90). Its text is report.performance_report,
+its JSON export.performance_json.
 """
 
 from __future__ import annotations
@@ -18,8 +19,8 @@ from .aircraft import Aircraft
 from .errors import FlightInputError, check_status
 from .fuel import FPS_PER_KT
 
-__all__ = ["PerformanceRow", "performance", "tas_for_mach", "thrust_ceiling", "format_table",
-           "rows_json", "LIMITS", "default_grid"]
+__all__ = ["PerformanceRow", "performance", "tas_for_mach", "thrust_ceiling", "LIMITS", "default_grid",
+           "grid_rows"]
 
 _api = _wrapped.Fuelplan_Api
 
@@ -93,36 +94,10 @@ def default_grid(aircraft: Aircraft) -> tuple[list[float], list[float] | None, l
     return [0.0, 10000.0, 20000.0, 30000.0], None, [v for v in (150.0, 180.0, 210.0, 240.0, 270.0) if v <= vne]
 
 
-def rows_json(rows: list[PerformanceRow]) -> list[dict]:
-    out = []
-    for r in rows:
-        out.append({"altitude_ft": r.altitude_ft, "tas_kt": round(r.tas_kt, 4), "mach": round(r.mach, 5),
-                    "cas_kt": round(r.cas_kt, 4), "weight_lb": r.weight_lb,
-                    "fuel_flow_lb_h": round(r.fuel_flow_lb_h, 4), "drag_lbf": round(r.drag_lbf, 4),
-                    "max_thrust_lbf": round(r.max_thrust_lbf, 4),
-                    "max_fuel_flow_lb_h": round(r.max_fuel_flow_lb_h, 4), "cl": round(r.cl, 5),
-                    "specific_range_nmi_per_lb": round(r.specific_range_nmi_per_lb, 6),
-                    "limit": r.limit or None})
-    return out
-
-
-def format_table(aircraft: Aircraft, rows: list[PerformanceRow]) -> str:
-    lines = [f"LEVEL-FLIGHT PERFORMANCE  {aircraft.name}  (ISA, thrust = drag)",
-             f"  weight {rows[0].weight_lb:,.0f} lb" if rows else "",
-             "   ALT ft  TAS kt  CAS kt   MACH   C_L  FUEL lb/h  DRAG lbf  MAX THRUST lbf  MAX FLOW lb/h"
-             "  SR nmi/lb  LIMIT"]
-    for r in rows:
-        lines.append(f"  {r.altitude_ft:7.0f} {r.tas_kt:7.1f} {r.cas_kt:7.1f} {r.mach:6.3f} {r.cl:5.3f}"
-                     f" {r.fuel_flow_lb_h:10.1f} {r.drag_lbf:9.1f} {r.max_thrust_lbf:15.1f}"
-                     f" {r.max_fuel_flow_lb_h:14.1f} {r.specific_range_nmi_per_lb:10.5f}  {r.limit}")
-    lines.append("  LIMIT: thrust = drag above the maximum thrust (the maximum fuel flow row for the"
-                 " report's forms); envelope = beyond VMO, MMO or HMAX.")
-    return "\n".join(lines) + "\n"
-
-
-def cli_rows(aircraft: Aircraft, weight: float | None, altitudes, machs, tas,
+def grid_rows(aircraft: Aircraft, weight: float | None, altitudes, machs, tas,
              fps_per_kt: float = FPS_PER_KT) -> list[PerformanceRow]:
-    """The command's grid: every altitude with every Mach (or TAS)."""
+    """The command's grid: every altitude with every Mach (or TAS), at ``weight`` (lb; MTOW
+    when None)."""
     if machs and tas:
         raise FlightInputError("--mach, --tas: give one of them, not both")
     h0, m0, v0 = default_grid(aircraft)

@@ -27,7 +27,7 @@ from . import _wrapped
 from ._data import data_path
 from .aircraft import Aircraft
 from .errors import AircraftError, FlightInputError, InfeasibleFlightError, check_status
-from .flight import MODES, Flight, Plan, Update, _options, freeze_arrays, plan, unreachable_as_nan
+from .flight import Flight, Plan, Update, _options, freeze_arrays, plan, unreachable_as_nan
 
 __all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "PLANE", "POINTS", "RidgeFit", "RestrictedPlan", "MethodComparison",
            "ComparisonRow", "read_handbook", "fit_ridge", "ridge_array", "plan_restricted_move",
@@ -185,7 +185,7 @@ class RestrictedPlan:
     @property
     def node_weight(self) -> np.ndarray:
         """W(I_k, I_p) (lb), NaN where the node cannot be reached (the core's sentinel)."""
-        return unreachable_as_nan(self.W)
+        return unreachable_as_nan(self.W, self.flight.aircraft.w_unreachable)
 
     @property
     def departure_weight(self) -> float:
