@@ -85,38 +85,6 @@ def _options(flight: "Flight", **extra) -> np.ndarray:
     return np.array([float(values[name]) for name in OPTION_NAMES], dtype=np.float64)
 
 
-def _option_layout() -> tuple[str, ...]:
-    """The names of the core's flight options array, in its order, asked of the core
-    (fortran/flight.f90's OPT_*), as aircraft._layout() asks for the aircraft constants."""
-    names = []
-    for idx in range(1, int(_api.flight_option_count()) + 1):
-        name = _api.flight_option_name(idx)
-        if isinstance(name, bytes):
-            name = name.decode()
-        names.append(name.strip())
-    return tuple(names)
-
-
-#: Name of each element of the options array the core takes for a flight's scalars.
-OPTION_NAMES: tuple[str, ...] = _option_layout()
-
-
-def _options(flight: "Flight", **extra) -> np.ndarray:
-    """The flight's scalars as the core's options array; ``extra`` sets the others by name
-    (``diagnose``, ``constrained``, ``altitude_given``, ``velocity_given``). A name the core
-    asks for and nobody gives is a KeyError: a new core input must be given here."""
-    values = {
-        "mode": MODES[flight.mode], "service_ceiling": flight.service_ceiling,
-        "departure.altitude": flight.departure_altitude, "departure.velocity": flight.departure_velocity,
-        "arrival.altitude": flight.arrival_altitude, "arrival.velocity": flight.arrival_velocity,
-        "landing_weight": flight.landing_weight, "climb_gradient": flight.climb_gradient,
-        "two_percent": flight.two_percent, "altitude_given": 0, "velocity_given": 0,
-        "diagnose": 1, "constrained": 0,
-    }
-    values.update(extra)
-    return np.array([float(values[name]) for name in OPTION_NAMES], dtype=np.float64)
-
-
 def _number(field_name: str, value, *, positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise FlightInputError(f"{field_name}: {value!r} is not a number")
