@@ -273,6 +273,32 @@ def test_cruise_mach_falls_as_the_arrival_time_grows(cruises):
     assert b.mach < a.mach, f"M_cr {a.mach:.4f} at {a.arrival_time_h} h, {b.mach:.4f} at {b.arrival_time_h} h"
 
 
+def test_cruise_optimal_speed_constant_at_short_times_falling_at_long(cruises):
+    """'For small values of t_f the Mach number of the optimal trajectory is roughly constant,
+    however for large values of t_f it decreases along the cruise' (Fig. 6)."""
+    for c in cruises:
+        first, last = c.optimal_arc_speeds
+        change = (last - first) / first
+        msg = f"{c.weight_kn} kN, {c.arrival_time_h} h: arc speed {first:.2f} to {last:.2f} m/s"
+        if c.arrival_time_h < 9.2:
+            assert abs(change) < 0.01, msg
+        else:
+            assert change < -0.03, msg
+
+
+def test_cruise_control_rises_with_weight_and_falls_along_the_cruise(cruises):
+    """'the singular control and the constant-Mach cruise control ... increase as W_i increases,
+    and they decrease along the singular arc and the constant-Mach segment' (Fig. 5b)."""
+    light, heavy = cruises[0], cruises[2]          # 1500 and 1700 kN at 9.17 h
+    assert heavy.optimal_rating[1] > light.optimal_rating[1], \
+        f"highest pi {light.optimal_rating[1]:.3f} at 1500 kN, {heavy.optimal_rating[1]:.3f} at 1700 kN"
+    for c in cruises:
+        p = c.procedure
+        cruising = (p.x > 100e3) & (p.x < 7800e3)
+        r = p.rating[cruising]
+        assert r[0] > r[-1] + 0.05, f"constant-Mach pi {r[0]:.3f} at the start of the cruise, {r[-1]:.3f} at the end"
+
+
 @pytest.fixture(scope="module")
 def descents():
     return [procedures.descent(w) for w in procedures.DESCENT_WEIGHTS_KN]

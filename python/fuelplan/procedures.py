@@ -172,6 +172,7 @@ class CruiseCase:
     optimal_fuel_kg: float
     optimal_k_mps: float        #: the singular arc's constant k (m/s)
     optimal_rating: tuple[float, float]   #: lowest and highest pi on the singular arc
+    optimal_arc_speeds: tuple[float, float]   #: the singular arc's first and last TAS, m/s
     procedure: Profile
     optimum: Profile
     #: The dynamic program over speed with the cost index searched for t_f (F-94's check),
@@ -209,7 +210,7 @@ def cruise(weight_kn: float, arrival_time_h: float, *, aircraft=None, pi_max: fl
         check_status(st, msg)
         dp_fuel, dp_ci = float(d[0]), float(d[1])
     return CruiseCase(float(weight_kn), float(arrival_time_h), float(r[4]), float(r[3]), float(r[0]), float(o[0]),
-                      float(o[3]), (float(o[8]), float(o[9])), _profile(prof, n), _profile(oprof, n2), dp_fuel, dp_ci)
+                      float(o[3]), (float(o[8]), float(o[9])), (float(o[4]), float(o[5])), _profile(prof, n), _profile(oprof, n2), dp_fuel, dp_ci)
 
 
 @dataclass(frozen=True)
