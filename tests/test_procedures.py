@@ -362,3 +362,24 @@ def test_cli_plot(tmp_path, capsys):
     assert cli_main(["procedures", "descent", "--weight-kn", "1100", "1300", "--plot", str(out)]) == 0
     assert out.stat().st_size > 10000
     assert "CONSTANT-CAS DESCENT" in capsys.readouterr().out
+
+
+def test_climb_speed_rises_with_weight(climbs):
+    """'As W_i increases, the speed along the singular arc and the constant-CAS/Mach segments
+    slightly increases' (Fig. 1): at 7,000 m, on the optimum and on the procedure."""
+    def speed_at(p, h):
+        climbing = p.gamma > 0
+        return float(np.interp(h, p.h[climbing], p.v[climbing]))
+    a, b = climbs
+    for part in ("optimum", "procedure"):
+        va, vb = speed_at(getattr(a, part), 7000.0), speed_at(getattr(b, part), 7000.0)
+        assert 0.0 < vb - va < 10.0, f"{part}: {va:.2f} m/s at 1650 kN, {vb:.2f} m/s at 1750 kN"
+
+
+def test_descent_speed_rises_with_weight(descents):
+    """'As the aircraft weight increases, the speed during the singular arc and the constant-CAS
+    segment increases' (Fig. 8)."""
+    cas = [c.cas_kt for c in descents]
+    assert np.all(np.diff(cas) > 0), f"CAS_d* {np.round(cas, 2)} kt"
+    mid = [float(np.interp(6000.0, c.optimum.h[::-1], c.optimum.v[::-1])) for c in descents]
+    assert np.all(np.diff(mid) > 0), f"optimal TAS at 6,000 m {np.round(mid, 2)} m/s"
