@@ -322,6 +322,11 @@ def test_descent_weight_hardly_changes_the_range_and_time_falls(descents):
 
 # ---- the seam ---------------------------------------------------------------------------------
 
+def test_climb_bound_below_the_initial_cas_refused():
+    with pytest.raises(FlightInputError, match="cas_max_kt"):
+        procedures.climb(1700.0, cas_max_kt=200.0)
+
+
 def test_report_form_aircraft_refused():
     with pytest.raises(FlightInputError, match="aircraft"):
         procedures.descent(1200.0, aircraft="king_air_200")

@@ -140,7 +140,8 @@ def climb(weight_kn: float, *, aircraft=None, rating: float = CLIMB_RATING,
     h_i, h_f = c["h_i_ft"] * FT, c["h_f_ft"] * FT
     cas_i = c["cas_i_kt"] * KT
     _, _, mach_i = speeds("cas", cas_i, [h_i])
-    _positive("cas_max_kt", cas_max_kt)
+    if not _positive("cas_max_kt", cas_max_kt) >= c["cas_i_kt"]:
+        raise FlightInputError(f"cas_max_kt: {cas_max_kt!r} kt is below the initial CAS {c['cas_i_kt']:g} kt")
     res = np.zeros(_NRES)
     check_status(*_api.procedure_climb_optimize(ac.engine_code, ac.ac, w, h_i, cas_i, h_f, c["mach_f"],
                                                 float(rating), cas_i, cas_max_kt * KT, float(mach_i[0]),
