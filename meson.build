@@ -29,6 +29,7 @@ endif
 # The core, bottom to top: nothing lower uses anything higher.
 core_sources = files(
   'fortran/kinds.f90',
+  'fortran/linear_solve.f90',
   'fortran/status.f90',
   'fortran/aircraft.f90',
   'fortran/atmosphere.f90',

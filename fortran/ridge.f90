@@ -10,6 +10,7 @@
 module fp_ridge
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
+  use fp_linear_solve, only: solve
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_COUNT, set_error
   implicit none
   private
@@ -294,33 +295,4 @@ contains
     end do
     if (.not. (cost == cost)) cost = huge(1.0_dp)
   end subroutine marquardt
-
-  !> a x = b by Gaussian elimination with partial pivoting (a is small and square).
-  pure subroutine solve(a, b, x, ok)
-    real(dp), intent(in) :: a(:, :), b(:)
-    real(dp), intent(out) :: x(:)
-    logical, intent(out) :: ok
-    real(dp) :: m(size(b), size(b) + 1), f
-    integer :: n, i, k, piv
-    n = size(b)
-    m(:, 1:n) = a
-    m(:, n + 1) = b
-    ok = .true.
-    do k = 1, n
-      piv = k - 1 + maxloc(abs(m(k:n, k)), dim=1)
-      if (.not. (abs(m(piv, k)) > 0.0_dp)) then
-        ok = .false.
-        x = 0.0_dp
-        return
-      end if
-      if (piv /= k) m([k, piv], :) = m([piv, k], :)
-      do i = k + 1, n
-        f = m(i, k) / m(k, k)
-        m(i, k:n + 1) = m(i, k:n + 1) - f * m(k, k:n + 1)
-      end do
-    end do
-    do i = n, 1, -1
-      x(i) = (m(i, n + 1) - sum(m(i, i + 1:n) * x(i + 1:n))) / m(i, i)
-    end do
-  end subroutine solve
 end module fp_ridge

@@ -15,6 +15,7 @@
 !>   WFIDLE:   the polar jet's idle flow (F-78).
 module fp_turbojet_fit
   use fp_kinds, only: dp
+  use fp_linear_solve, only: solve
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_COUNT, FP_ERR_AIRCRAFT, set_error
   use fp_aircraft, only: NAC, ENGINE_POLAR_JET, IX_SW, IX_S_REF, IX_T_SL, IX_GD, IX_WFIDLE, IX_VNE, IX_VS, IX_MTOW, &
@@ -23,6 +24,8 @@ module fp_turbojet_fit
     speed_of_sound, polar_drag, max_thrust, specific_fuel_consumption, cas_from_tas, tas_from_cas, &
     envelope_ok, envelope_tas_max
   implicit none
+  !> a pivot below this times the largest |a(i,j)| makes a normal-equation system singular
+  real(dp), parameter :: SINGULAR_RTOL = 1.0e-14_dp
   private
 
   public :: fit_turbojet, check_fit_inputs
@@ -118,7 +121,7 @@ contains
       m2(2, :) = m2(2, :) + s2(2) * s2
       r2 = r2 + s2
     end do
-    call solve(m2, r2, rs, ok)
+    call solve(m2, r2, rs, ok, rtol=SINGULAR_RTOL)
     if (.not. ok) then
       call set_error(status, message, FP_ERR_VALUE, 'fit: the drag polar K1, K2 is singular'); return
     end if
@@ -185,7 +188,7 @@ contains
       m2(2, :) = m2(2, :) + s2(2) * s2
       r2 = r2 + s2 * (wf(ip) - wfit(ip)) / wf(ip)
     end do
-    call solve(m2, r2, rs, ok)
+    call solve(m2, r2, rs, ok, rtol=SINGULAR_RTOL)
     sd1 = sd0
     if (ok) then
       do ip = 1, n
@@ -241,7 +244,7 @@ contains
         mm = mm + spread(s, 2, 4) * spread(s, 1, 4)
         rr = rr + s
       end do
-      call solve(mm, rr, coef, okk)
+      call solve(mm, rr, coef, okk, rtol=SINGULAR_RTOL)
       if (.not. okk) then
         a_cost = huge(1.0_dp)
         return
@@ -298,7 +301,7 @@ contains
         mm = mm + spread(s, 2, 5) * spread(s, 1, 5)
         rr = rr + s * y
       end do
-      call solve(mm, rr, coef, okk)
+      call solve(mm, rr, coef, okk, rtol=SINGULAR_RTOL)
       row = coef / [1.0e16_dp, 1.0e12_dp, 1.0e8_dp, 1.0e4_dp, 1.0_dp]
     end subroutine flow_row
   end subroutine fit_turbojet
@@ -321,33 +324,4 @@ contains
       call set_error(status, message, FP_ERR_VALUE, 'schedule: the speeds must be finite and >= 0')
     end if
   end subroutine check_fit_inputs
-
-  !> a x = b by Gaussian elimination with partial pivoting (a small and square).
-  pure subroutine solve(a, b, x, ok)
-    real(dp), intent(in) :: a(:, :), b(:)
-    real(dp), intent(out) :: x(:)
-    logical, intent(out) :: ok
-    real(dp) :: m(size(b), size(b) + 1), f
-    integer :: n, i, k, piv
-    n = size(b)
-    m(:, 1:n) = a
-    m(:, n + 1) = b
-    ok = .true.
-    do k = 1, n
-      piv = k - 1 + maxloc(abs(m(k:n, k)), dim=1)
-      if (.not. (abs(m(piv, k)) > 1.0e-14_dp * maxval(abs(m(:, 1:n))))) then
-        ok = .false.
-        x = 0.0_dp
-        return
-      end if
-      if (piv /= k) m([k, piv], :) = m([piv, k], :)
-      do i = k + 1, n
-        f = m(i, k) / m(k, k)
-        m(i, k:n + 1) = m(i, k:n + 1) - f * m(k, k:n + 1)
-      end do
-    end do
-    do i = n, 1, -1
-      x(i) = (m(i, n + 1) - sum(m(i, i + 1:n) * x(i + 1:n))) / m(i, i)
-    end do
-  end subroutine solve
 end module fp_turbojet_fit
