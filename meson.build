@@ -47,6 +47,7 @@ core_sources = files(
   'fortran/restricted_move.f90',
   'fortran/flight.f90',
   'fortran/planner.f90',
+  'fortran/procedures.f90',
   'fortran/api.f90',
 )
 # Only the facade is seen by f90wrap.
@@ -113,6 +114,7 @@ py.install_sources(
   'python/fuelplan/performance.py',
   'python/fuelplan/turbojet_fit.py',
   'python/fuelplan/compare_aircraft.py',
+  'python/fuelplan/procedures.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

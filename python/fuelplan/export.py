@@ -14,7 +14,7 @@ from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 from .turbojet_fit import accuracy_pct as _pct, summary as _summary
 
 __all__ = ["plan_json", "plan_csv", "restricted_json", "restricted_csv", "method_comparison_json",
-           "ridge_toml", "review_json", "performance_json", "turbojet_toml", "aircraft_comparison_json"]
+           "ridge_toml", "review_json", "performance_json", "turbojet_toml", "aircraft_comparison_json", "procedures_json"]
 
 COLUMNS = ["node", "distance_nmi", "altitude_node", "velocity_node", "density_altitude_ft",
            "pressure_altitude_ft", "tas_kt", "weight_lb", "iop", "iflag", "segment_burn_lb",
@@ -229,3 +229,27 @@ def aircraft_comparison_json(c) -> dict:
                   "b_fuel_along_lb": c.fuel(c.second_on_first)},
             "b": {"aircraft": c.second.flight.aircraft.name, "fuel_lb": c.fuel(c.second), "path": path(c.second),
                   "a_fuel_along_lb": c.fuel(c.first_on_second)}}
+
+
+# ---- issue 12: the standard procedures (procedures.py) -----------------------------------------
+
+def procedures_json(kind: str, cases: list) -> list[dict]:
+    """`fuelplan procedures KIND --json`: one object per case, SI units and kg as the keys say."""
+    out = []
+    for c in cases:
+        if kind == "climb":
+            out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "mach": round(c.mach, 5),
+                        "fuel_kg": round(c.fuel_kg, 3), "time_s": round(c.time_s, 3), "range_m": round(c.range_m, 1),
+                        "optimal_fuel_kg": round(c.optimal_fuel_kg, 3), "optimal_time_s": round(c.optimal_time_s, 3),
+                        "optimal_range_m": round(c.optimal_range_m, 1), "rating": c.rating})
+        elif kind == "cruise":
+            row = {"weight_kn": c.weight_kn, "arrival_time_h": c.arrival_time_h, "mach": round(c.mach, 5),
+                   "fuel_kg": round(c.fuel_kg, 3), "optimal_fuel_kg": round(c.optimal_fuel_kg, 3)}
+            if c.dp_fuel_kg is not None:
+                row.update(dp_fuel_kg=round(c.dp_fuel_kg, 3), dp_cost_index_kg_s=round(c.dp_cost_index_kg_s, 5))
+            out.append(row)
+        else:
+            out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "range_m": round(c.range_m, 1),
+                        "time_s": round(c.time_s, 3), "optimal_range_m": round(c.optimal_range_m, 1),
+                        "optimal_time_s": round(c.optimal_time_s, 3)})
+    return out
