@@ -38,6 +38,7 @@ core_sources = files(
   'fortran/performance.f90',
   'fortran/turbojet_fit.f90',
   'fortran/weather.f90',
+  'fortran/physical.f90',
   'fortran/matrix.f90',
   'fortran/problem.f90',
   'fortran/dynamic_program.f90',
