@@ -77,8 +77,16 @@ def _cmd_plan(args) -> int:
     from .flight import plan
     from .flightfile import load_flight_file
 
+    from .route import is_route_file
+
     if args.plane is not None and args.method != "restricted-move":
         raise FuelplanError("--plane: the restricted-move plane needs --method restricted-move")
+    try:
+        text = Path(args.flight).read_text()
+    except (FileNotFoundError, IsADirectoryError, UnicodeDecodeError):
+        text = ""
+    if is_route_file(text):
+        return _plan_route(args)
     plot = _plot_file(args)
     file = load_flight_file(args.flight)
     flight = file.flight
@@ -108,6 +116,8 @@ def _cmd_plan(args) -> int:
     elif args.csv:
         print(export.plan_csv(result), end="")
     else:
+        if file.mode_assumed and not args.mode:
+            print(report.assumed_mode_note(args.flight))
         print(report.full_report(result), end="")
     if tail and not args.json:
         print(f"fuelplan: {tail.note}", file=sys.stderr if args.csv else sys.stdout)
@@ -116,6 +126,27 @@ def _cmd_plan(args) -> int:
 
         sys.stdout.flush()
         plot_plan(result, plot)
+    return 0
+
+
+def _plan_route(args) -> int:
+    """`fuelplan plan ROUTE.toml`: a route file in the physical mode, as a navigation log."""
+    from . import export, report
+    from .routeplan import plan_route_file
+
+    if args.plot:
+        raise FuelplanError("--plot: not available for route files")
+    if args.mode not in (None, "physical"):
+        raise FuelplanError(f"--mode: {args.mode}: a route file is planned in the physical mode only")
+    if args.method != "section4":
+        raise FuelplanError(f"--method: {args.method}: route files use the Section 4 dynamic program only")
+    result = plan_route_file(args.flight)
+    if args.json:
+        print(json.dumps(export.navlog_json(result), indent=1))
+    elif args.csv:
+        print(export.navlog_csv(result), end="")
+    else:
+        print(report.navlog_report(result), end="")
     return 0
 
 
@@ -495,10 +526,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", choices=["1982", "report"], default="1982", help="planning mode")
     p.set_defaults(func=_cmd_apple2)
 
-    p = sub.add_parser("plan", help="plan the flight of a flight file (TOML)",
-                       description="Plan a flight from a flight file and print the Table D-1-style report.")
-    p.add_argument("flight", help="the flight file, e.g. fixtures/flights/appendix_d.toml")
-    p.add_argument("--mode", choices=["1982", "report"], help="override the file's mode")
+    p = sub.add_parser("plan", help="plan the flight of a flight file or a route file (TOML)",
+                       description="Plan a flight from a flight file in the report's waypoint form and print "
+                       "the Table D-1-style report (density altitudes ft, temperatures F, headings magnetic "
+                       "courses, variation west-positive: magnetic = true + variation; a file naming no mode "
+                       "is planned in report mode), or plan a route file ([[route]] points by lat/lon or FB "
+                       "station id, an FB bulletin) in the physical mode and print its navigation log "
+                       "(pressure altitudes ft, temperatures C, courses and winds true, nmi, kt, lb, lb/h, min).")
+    p.add_argument("flight", help="the flight or route file, e.g. fixtures/flights/appendix_d.toml or "
+                   "fixtures/routes/little_rock_atlanta.toml")
+    p.add_argument("--mode", choices=["1982", "report", "physical"],
+                   help="override the file's mode (physical: route files only, their default)")
     p.add_argument("--method", choices=["section4", "restricted-move"], default="section4",
                    help="the Section 4 dynamic program (default) or Section 7's restricted-move technique")
     p.add_argument("--plane", type=_plane, default=None, metavar="NKxNP",

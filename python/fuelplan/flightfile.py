@@ -105,6 +105,8 @@ class FlightFile:
     updates: tuple[Update, ...] = ()
     departure_weight: float | None = None
     source: str = ""  #: the file's path, or ``<flight>`` for text
+    #: True when the file names no mode, so that ``report`` was assumed (FIDELITY F-52)
+    mode_assumed: bool = False
 
     def plan(self) -> Plan:
         """Plan the flight with the file's updates and departure weight."""
@@ -149,7 +151,7 @@ def parse_flight_file(text: str, source: str = "<flight>", base: Path | None = N
         aircraft = base / aircraft
     extra = {k: float(doc[k]) for k in ("climb_gradient", "two_percent") if k in doc}
     flight = Flight(
-        title=doc["title"], aircraft=load_aircraft(aircraft), mode=doc.get("mode", "1982"),
+        title=doc["title"], aircraft=load_aircraft(aircraft), mode=doc.get("mode", "report"),
         service_ceiling=float(doc["service_ceiling"]),
         departure_altitude=float(doc["departure"]["altitude"]),
         departure_velocity=float(doc["departure"]["velocity"]),
@@ -160,7 +162,10 @@ def parse_flight_file(text: str, source: str = "<flight>", base: Path | None = N
         velocity_nodes=_nodes(doc["nodes"]["velocity"], "velocity", lines),
         distance_nodes=doc["nodes"]["distance"], waypoints=tuple(waypoints), **extra)
     dep = doc.get("departure_weight")
-    return FlightFile(flight, tuple(updates), None if dep is None else float(dep), source)
+    # FIDELITY F-52: a file that names no mode is planned in report mode (the report's text),
+    # never the 1982 defect; the command line says so with the units it assumed.
+    return FlightFile(flight, tuple(updates), None if dep is None else float(dep), source,
+                      mode_assumed="mode" not in doc)
 
 
 def parse_flight(text: str, source: str = "<flight>", base: Path | None = None) -> Flight:
