@@ -78,7 +78,7 @@ def _check(table: dict, spec: dict, where: str, lines: _Lines, nth: int = 0) -> 
             continue
         value = table[key]
         if isinstance(value, bool) or not isinstance(value, types):
-            names = " or ".join("number" if t in _NUM else t.__name__ for t in dict.fromkeys(types))
+            names = " or ".join(dict.fromkeys("number" if t in _NUM else t.__name__ for t in types))
             raise FlightInputError(
                 f"{where}{key}: {value!r} should be a {names} ({lines.of(key.split('.')[-1], nth)})")
         if sign == "positive" and isinstance(value, _NUM) and value <= 0:

@@ -8,7 +8,6 @@ node_conditions); this module gathers the inputs and presents the results.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -211,7 +210,7 @@ def plan_route(route: Route) -> RoutePlan:
                 raise FlightInputError(f"fuel_on_board: {fob:.1f} lb does not carry the trip (the landing weight "
                                        f"would fall to the empty weight {ac['OEW']:.1f} lb)")
         trip = float(np.sum(plan.segment_burn))
-        reserve, rule, alternate, arule = reserve_and_alternate(plan, landing)
+        reserve, rule, alternate, arule = reserve_and_alternate(plan, takeoff - trip)
         given = "fuel_on_board"
     ramp = zfw + fob
     fuel = FuelPlan(taxi=taxi, trip=trip, reserve=reserve, reserve_rule=rule, alternate=alternate,

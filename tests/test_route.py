@@ -1,0 +1,365 @@
+"""Route files, the physical mode and the navigation log (issue 17).
+
+The route of our own is fixtures/routes/little_rock_atlanta.toml: KLIT - MEM - BHM - KATL in
+the King Air 200 with the real FD1US1 bulletin of 15 April 2026 (fbus31_2026-04-15.txt).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import re
+
+import numpy as np
+import pytest
+
+import fuelplan
+from fuelplan import FlightInputError
+from fuelplan._data import data_path
+from fuelplan.cli import main
+from fuelplan.route import hemispheric_ok, load_route, parse_route
+from fuelplan.routeplan import plan_route
+
+ROUTE = data_path("routes", "little_rock_atlanta.toml")
+API = fuelplan._wrapped.Fuelplan_Api
+
+
+@pytest.fixture(scope="module")
+def route():
+    return load_route(ROUTE)
+
+
+@pytest.fixture(scope="module")
+def planned(route):
+    return plan_route(route)
+
+
+# --- the air ------------------------------------------------------------------------------
+
+def _isa_density_independent(h_ft):
+    """ISA density (slug/ft^3) by the density-ratio law of ICAO Doc 7488 (not the core's P/RT):
+    rho = rho0 (T/T0)^(g0/(R L) - 1) below 11 km, rho11 exp(-g0 (z - 11 km)/(R T11)) above."""
+    g0, R, L, T0, P0 = 9.80665, 287.05287, 0.0065, 288.15, 101325.0
+    rho0 = P0 / (R * T0)
+    z = h_ft * 0.3048
+    n = g0 / (R * L) - 1.0
+    if z <= 11000.0:
+        rho = rho0 * ((T0 - L * z) / T0) ** n
+    else:
+        t11 = T0 - L * 11000.0
+        rho = rho0 * (t11 / T0) ** n * math.exp(-g0 * (z - 11000.0) / (R * t11))
+    return rho * 0.3048 ** 3 / 14.59390294
+
+
+@pytest.mark.parametrize("hp", [0.0, 5000.0, 18000.0, 27000.0, 36089.0, 39000.0, 45000.0])
+def test_isa_day_density_equals_isa_density(hp):
+    temp = 15.0 - 0.0065 * min(hp * 0.3048, 11000.0)
+    rho, hd = np.zeros(1), np.zeros(1)
+    status, _ = API.physical_air(np.array([hp]), np.array([temp]), rho, hd)
+    assert status == 0
+    assert rho[0] == pytest.approx(_isa_density_independent(hp), rel=1e-9)
+    # and the density altitude of ISA air is the pressure altitude
+    assert hd[0] == pytest.approx(hp, abs=1e-6)
+
+
+def test_warm_day_raises_density_altitude():
+    # ISA + 15 C at 10,000 ft: density altitude by the rule of thumb ~120 ft per C = ~11,800 ft;
+    # exactly: rho = P(10000)/(R (268.338+15)) -> the ISA altitude of that density.
+    rho, hd = np.zeros(1), np.zeros(1)
+    API.physical_air(np.array([10000.0]), np.array([-4.812 + 15.0]), rho, hd)
+    assert 11700.0 < hd[0] < 12000.0
+
+
+def test_mach_and_cas_by_hand():
+    # FL270, -30 C, 220 kt TAS: a = sqrt(1.4 * 287.05287 * 243.15) = 312.60 m/s; M = 220 * 0.514444 / a.
+    cas, mach = np.zeros(1), np.zeros(1)
+    API.airspeeds(np.array([27000.0]), np.array([-30.0]), np.array([220.0]), cas, mach)
+    a = math.sqrt(1.4 * 287.05287 * 243.15)
+    assert mach[0] == pytest.approx(220.0 * 1852.0 / 3600.0 / a, rel=1e-12)
+    # CAS: qc = P ((1 + 0.2 M^2)^3.5 - 1), CAS = a0 sqrt(5 ((qc/P0 + 1)^(2/7) - 1)); P(FL270) = 34,345 Pa
+    p = 101325.0 * (1 - 0.0065 * 27000 * 0.3048 / 288.15) ** 5.25588
+    qc = p * ((1 + 0.2 * mach[0] ** 2) ** 3.5 - 1)
+    a0 = math.sqrt(1.4 * 287.05287 * 288.15)
+    assert cas[0] == pytest.approx(a0 * math.sqrt(5 * ((qc / 101325.0 + 1) ** (2 / 7) - 1)) * 3600 / 1852, rel=1e-5)
+    assert 135.0 < cas[0] < 150.0  # the E6B's ~141 kt
+
+
+# --- the route file ---------------------------------------------------------------------------
+
+def test_route_legs_geodesic_against_the_sphere(route):
+    # An independent method: the haversine on a sphere of the mean radius 3440.07 nmi differs
+    # from the WGS-84 geodesic by under 0.5% and its initial course by under 0.3 deg here.
+    for leg in route.legs():
+        a, b = leg.start, leg.end
+        p1, p2, dl = math.radians(a.lat), math.radians(b.lat), math.radians(b.lon - a.lon)
+        h = math.sin((p2 - p1) / 2) ** 2 + math.cos(p1) * math.cos(p2) * math.sin(dl / 2) ** 2
+        d = 2 * 3440.07 * math.asin(math.sqrt(h))
+        tc = math.degrees(math.atan2(math.sin(dl) * math.cos(p2),
+                                     math.cos(p1) * math.sin(p2) - math.sin(p1) * math.cos(p2) * math.cos(dl))) % 360
+        assert leg.distance_nmi == pytest.approx(d, rel=5e-3)
+        assert abs(leg.true_course - tc) < 0.3
+        assert leg.magnetic_course == pytest.approx((leg.true_course + leg.variation) % 360.0)
+
+
+def test_variation_west_positive_from_the_wmm(route):
+    # Atlanta's declination is about 5 deg west (NOAA's charts for 2025): variation +4..+6.
+    legs = route.legs()
+    assert 3.5 < legs[-1].variation < 6.5
+    given = dataclasses.replace(route, points=tuple(dataclasses.replace(p, variation=-2.5) for p in route.points))
+    assert all(leg.variation == -2.5 for leg in given.legs())
+
+
+def _route_text(**changes):
+    text = ROUTE.read_text()
+    for old, new in changes.items():
+        assert old in text
+        text = text.replace(old, new)
+    return text
+
+
+def _parse(text):
+    return parse_route(text, "r.toml", base=ROUTE.parent)
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ('hemispheric = "IFR"', 'hemispheric = "IFR"\nspeed = 3', r"^speed: unknown key \(r.toml, line 12\)"),
+    ('altitude = 266.0', 'altitud = 266.0', r"^route\[0\]\.altitud: unknown key \(r.toml, line \d+\)"),
+    ('id = "MEM"', 'id = "XYZ"', r"^route\[1\]\.id: 'XYZ' is not an FB station .*line \d+"),
+    ('lat = 34.7294', 'lat = 134.7294', r"^route\[0\]\.lat: 134.7294 is not a latitude"),
+    ('min_altitude = 16000.0', 'min_altitude = 16000.0\nmax_altitude = 15000.0',
+     r"^route\[2\]\.max_altitude: 15000.0 ft is not above min_altitude"),
+    ('departure_time = 2026-04-15T16:00:00Z', 'departure_time = "noon"', r"^departure_time: 'noon' is not a date"),
+    ('fuel_on_board = 2200.0', 'fuel_on_board = "lots"', r"^fuel_on_board: 'lots' should be a number \(r.toml, line \d+\)"),
+    ('zero_fuel_weight = 10200.0', 'landing_weight = 11000.0', r"^fuel_on_board: give landing_weight, or"),
+    ('hemispheric = "IFR"', 'hemispheric = "odd"', r'^hemispheric: \'odd\' is not "IFR" or "VFR"'),
+    ('ceiling = 27000.0', 'ceiling = 6000.0', r"^nodes.ceiling: 6000.0 ft must be above the floor"),
+])
+def test_route_file_errors_name_the_key_and_line(old, new, message):
+    with pytest.raises(FlightInputError, match=message):
+        _parse(_route_text(**{old: new}))
+
+
+def test_departure_needs_altitude_and_velocity():
+    text = _route_text(**{"altitude = 266.0                       # ft (pressure altitude)\n": ""})
+    with pytest.raises(FlightInputError, match=r"^route\[0\]\.altitude: missing key"):
+        _parse(text)
+
+
+# --- the plan: acceptance ---------------------------------------------------------------------
+
+def test_route_is_planned_in_physical_mode_over_fb_stations(route, planned):
+    assert route.mode == "physical"
+    assert [p.station for p in route.points[1:3]] == ["MEM", "BHM"]
+    assert len(route.points) == 4
+    log = planned.navlog.to_json()
+    assert log["mode"] == "physical"
+    assert set(log["legs"][0]) >= {"distance_nmi", "true_course", "pressure_altitude_ft", "tas_kt", "cas_kt",
+                                   "mach", "ground_speed_kt", "headwind_kt", "crosswind_kt", "temperature_c",
+                                   "fuel_flow_lb_h", "time_min", "fuel_lb", "fuel_remaining_lb"}
+
+
+def test_one_leg_wind_and_ground_speed_by_hand(route, planned):
+    """The segment MEM+23 -> MEM+46 at FL270, recomputed from the bulletin's groups by hand.
+
+    fbus31_2026-04-15.txt:
+      MEM ... 24000 "2358-22" = 230 deg 58 kt -22 C;  30000 "236738" = 230 deg 67 kt -38 C
+      BHM ... 24000 "2427-21" = 240 deg 27 kt -21 C;  30000 "243737" = 240 deg 37 kt -37 C
+    FL270 is halfway between 24,000 and 30,000 ft: MEM 230 deg 62.5 kt -30 C, BHM 240 deg 32 kt
+    -29 C (same directions, so the vector means are the speeds' means). Along the leg the wind
+    vector is (1 - f) MEM + f BHM, f the fraction of the leg flown.
+    """
+    text = (data_path("weather", "fbus31_2026-04-15.txt")).read_text()
+    assert "MEM 2018 2124+12 2123+11 2224+03 2339-09 2358-22 236738 247147 259157" in text
+    assert "BHM 2110 2120+13 2012+11 2117+05 2420-07 2427-21 243737 254846 265057" in text
+    legs = planned.navlog.legs
+    k = next(i for i, leg in enumerate(legs) if leg["from"] == "MEM+23")
+    leg = legs[k]
+    assert leg["pressure_altitude_start_ft"] == leg["pressure_altitude_ft"] == 27000.0
+    d = planned.plan.distance_nodes
+    d_mem, d_bhm = planned.waypoint_distance[1], planned.waypoint_distance[2]
+    tc = route.legs()[1].true_course
+    tas = 0.5 * (planned.plan.tas[k] + planned.plan.tas[k + 1])
+    hw, xw, temp = [], [], []
+    for dk in (d[k], d[k + 1]):
+        f = (dk - d_mem) / (d_bhm - d_mem)
+        # east and north of the from-direction vector, then along and across the course
+        e = (1 - f) * 62.5 * math.sin(math.radians(230)) + f * 32.0 * math.sin(math.radians(240))
+        n = (1 - f) * 62.5 * math.cos(math.radians(230)) + f * 32.0 * math.cos(math.radians(240))
+        c = math.radians(tc)
+        hw.append(n * math.cos(c) + e * math.sin(c))
+        xw.append(e * math.cos(c) - n * math.sin(c))
+        temp.append((1 - f) * -30.0 + f * -29.0)
+    hw, xw, temp = sum(hw) / 2, sum(xw) / 2, sum(temp) / 2
+    gs = math.sqrt(tas ** 2 - xw ** 2) - hw      # A-13's wind triangle
+    assert leg["headwind_kt"] == pytest.approx(hw, rel=1e-9)
+    assert leg["crosswind_kt"] == pytest.approx(xw, rel=1e-9)
+    assert leg["temperature_c"] == pytest.approx(temp, rel=1e-9)
+    assert leg["ground_speed_kt"] == pytest.approx(gs, rel=1e-9)
+    assert hw < -15.0 and gs > tas  # a south-westerly behind a south-easterly course
+    # and the leg's time is its distance over that ground speed
+    assert leg["time_min"] == pytest.approx(leg["distance_nmi"] / gs * 60.0, rel=1e-9)
+
+
+def test_departure_and_arrival_at_the_altitudes_given(planned):
+    legs = planned.navlog.legs
+    assert legs[0]["pressure_altitude_start_ft"] == 266.0
+    assert legs[-1]["pressure_altitude_ft"] == 1026.0
+    assert planned.plan.tas[0] == 160.0 and planned.plan.tas[-1] == 160.0
+    text = planned.navlog.format()
+    rows = [line for line in text.splitlines() if line.split()[:1] in (["KLIT"], ["BHM+87"]) and "nmi" not in line]
+    assert "266>" in rows[0] and ">1026" in rows[-1]
+
+
+@pytest.mark.parametrize("reverse", [False, True])
+def test_hemispheric_rule_on_every_level_leg(route, reverse):
+    r = route if not reverse else dataclasses.replace(route, points=tuple(reversed(route.points)))
+    rp = plan_route(r)
+    hp = rp.plan.pressure_altitude
+    levels = 0
+    for leg in rp.navlog.legs[1:-1]:  # en route: the departure's and arrival's segments are the given points
+        if leg["pressure_altitude_start_ft"] == leg["pressure_altitude_ft"] >= 3000.0:
+            levels += 1
+            assert hemispheric_ok(leg["pressure_altitude_ft"], leg["magnetic_course"], "IFR"), leg
+    assert levels >= 5
+    if reverse:
+        # westbound, the rule moves the cruise off the odd FL270 the plan takes without it
+        free = plan_route(dataclasses.replace(r, hemispheric=None))
+        assert 27000.0 in free.plan.pressure_altitude[3:-3]
+        assert 27000.0 not in hp[3:-3]
+
+
+def test_leg_altitude_band_is_respected(route):
+    pts = list(route.points)
+    pts[1] = dataclasses.replace(pts[1], max_altitude=20000.0)   # the MEM - BHM leg
+    rp = plan_route(dataclasses.replace(route, points=tuple(pts)))
+    d, hp = rp.plan.distance_nodes, rp.plan.pressure_altitude
+    inside = (d >= rp.waypoint_distance[1]) & (d <= rp.waypoint_distance[2])
+    assert hp[inside].max() <= 20000.0
+    bhm_leg = (d >= rp.waypoint_distance[2]) & (d < rp.waypoint_distance[3])
+    assert hp[bhm_leg].min() >= 16000.0  # min_altitude of the leg leaving BHM
+
+
+def test_printed_totals_equal_the_sums(planned):
+    log = planned.navlog
+    js = log.to_json()
+    assert js["trip_fuel_lb"] == math.fsum(leg["fuel_lb"] for leg in js["legs"])
+    assert js["trip_time_min"] == math.fsum(leg["time_min"] for leg in js["legs"])
+    assert js["total_distance_nmi"] == pytest.approx(sum(leg.distance_nmi for leg in planned.legs), rel=1e-12)
+    assert js["legs"][-1]["fuel_remaining_lb"] == pytest.approx(
+        planned.fuel.fuel_on_board - planned.fuel.taxi - js["trip_fuel_lb"], abs=1e-9)
+    # the printed rows and the TOTAL line
+    text = log.format()
+    lines = text.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.split()[:2] == ["FROM", "TO"])
+    end = next(i for i, line in enumerate(lines) if line.strip().startswith("TOTAL"))
+    rows = [line.split() for line in lines[start + 1:end]]
+    total = lines[end].split()
+    dist = sum(float(r[2]) for r in rows)
+    fuel = sum(float(r[-3 if r[-1] in ("TOC", "TOD") else -2]) for r in rows)
+    time = sum(float(r[-5 if r[-1] in ("TOC", "TOD") else -4]) for r in rows)
+    assert float(total[1]) == pytest.approx(dist, abs=1e-9)
+    assert float(total[2]) == pytest.approx(time, abs=1e-9)
+    assert float(total[3]) == pytest.approx(fuel, abs=1e-9)
+    trip = float(re.search(r"trip\s+([\d.]+)", text).group(1))
+    assert trip == float(total[3])
+    parts = [float(re.search(rf"{k}\s+([\d.]+)", text).group(1)) for k in ("taxi", "trip", "reserve", "alternate")]
+    assert float(re.search(r"required\s+([\d.]+)", text).group(1)) == pytest.approx(sum(parts), abs=1e-9)
+
+
+def test_toc_and_tod_are_marked(planned):
+    events = [leg["event"] for leg in planned.navlog.legs]
+    assert events.count("TOC") == 1 and events.count("TOD") == 1
+    assert events.index("TOC") < events.index("TOD")
+
+
+def test_eta_from_the_departure_time(planned):
+    legs = planned.navlog.legs
+    minutes = sum(leg["time_min"] for leg in legs)
+    hh, mm = divmod(16 * 60 + minutes, 60)  # departure 1600Z
+    assert legs[-1]["eta"] == f"{int(hh):02d}{int(mm):02d}Z"
+
+
+# --- fuel -------------------------------------------------------------------------------------
+
+def test_fuel_on_board_sets_the_takeoff_weight(planned):
+    f = planned.fuel
+    assert planned.plan.departure_weight == pytest.approx(10200.0 + 2200.0 - 60.0, abs=1e-4)
+    assert f.takeoff_weight == pytest.approx(12340.0)
+    assert f.required == pytest.approx(f.taxi + f.trip + f.reserve + f.alternate)
+    # the reserve: 45 min at the trip's normal cruise, by the fuel model
+    cruise = fuelplan.fuelpolicy.cruise_burn(planned.route.aircraft, 27000.0, 220.0, 45.0, f.landing_weight)
+    assert f.reserve == pytest.approx(cruise, rel=1e-9)
+
+
+def test_too_much_fuel_is_an_error_saying_by_how_much(route):
+    over = dataclasses.replace(route, fuel_on_board=4000.0, zero_fuel_weight=8000.0)
+    with pytest.raises(FlightInputError, match=r"^fuel_on_board: 4000.0 lb is 379.3 lb more than the tanks hold"):
+        plan_route(over)
+
+
+def test_too_little_fuel_and_mtow_are_warnings_saying_by_how_much(route):
+    short = plan_route(dataclasses.replace(route, fuel_on_board=1200.0, zero_fuel_weight=11400.0))
+    f = short.fuel
+    assert any(w.startswith("FUEL SHORT") and f"{-f.extra:.1f} lb less" in w for w in f.warnings)
+    heavy = plan_route(dataclasses.replace(route, fuel_on_board=2000.0, zero_fuel_weight=10700.0))
+    assert any("ABOVE MTOW" in w and "140.0 lb above" in w for w in heavy.fuel.warnings)
+
+
+def test_not_enough_fuel_for_the_trip_is_an_error(route):
+    with pytest.raises(FlightInputError, match="short of taxi and trip fuel"):
+        plan_route(dataclasses.replace(route, fuel_on_board=500.0))
+
+
+def test_departure_outside_the_for_use_window(route):
+    import datetime as dt
+
+    late = dataclasses.replace(route, departure_time=dt.datetime(2026, 4, 15, 23, 0, tzinfo=dt.timezone.utc))
+    with pytest.raises(FlightInputError, match="FOR USE"):
+        plan_route(late)
+
+
+# --- outputs ----------------------------------------------------------------------------------
+
+def test_cli_plan_route_text_json_csv(capsys):
+    assert main(["plan", str(ROUTE)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("NAVIGATION LOG  LITTLE ROCK TO ATLANTA")
+    assert "WMM-2025" in out and "TOTAL" in out
+    assert main(["plan", str(ROUTE), "--json"]) == 0
+    js = json.loads(capsys.readouterr().out)
+    assert {"legs", "trip_fuel_lb", "trip_time_min"} <= set(js)
+    assert main(["plan", str(ROUTE), "--csv"]) == 0
+    csv_text = capsys.readouterr().out
+    assert csv_text.splitlines()[0].startswith("from,to,phase,event,distance_nmi,true_course")
+    assert len(csv_text.splitlines()) == len(js["legs"]) + 1
+
+
+def test_cli_route_error_exits_2(tmp_path, capsys):
+    bad = tmp_path / "r.toml"
+    bad.write_text(_route_text(**{'hemispheric = "IFR"': 'hemispheric = "IFR"\nspeed = 3'}).replace(
+        'weather = "fbus31_2026-04-15.txt"', f'weather = "{data_path("weather", "fbus31_2026-04-15.txt")}"'))
+    assert main(["plan", str(bad)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "speed: unknown key" in err[0]
+
+
+def test_to_dataframe(planned):
+    df = planned.to_dataframe()
+    assert list(df.columns)[:5] == ["from", "to", "phase", "event", "distance_nmi"]
+    assert df["fuel_lb"].sum() == pytest.approx(planned.navlog.trip_fuel_lb, rel=1e-12)
+
+
+def test_report_form_without_mode_plans_in_report_mode(tmp_path, capsys):
+    src = data_path("flights", "appendix_d.toml").read_text()
+    assert 'mode = "1982"' in src
+    f = tmp_path / "nomode.toml"
+    f.write_text(src.replace('mode = "1982"', "").replace('aircraft = "king_air_200"', 'aircraft = "king_air_200"'))
+    flight = fuelplan.load_flight(f)
+    assert flight.mode == "report"
+    report_w = fuelplan.plan(dataclasses.replace(fuelplan.load_flight(data_path("flights", "appendix_d.toml")),
+                                                 mode="report")).departure_weight
+    assert fuelplan.plan(flight).departure_weight == report_w
+    assert main(["plan", str(f)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("note: ") and "report mode" in out and "temperatures F" in out
