@@ -363,3 +363,24 @@ def test_report_form_without_mode_plans_in_report_mode(tmp_path, capsys):
     assert main(["plan", str(f)]) == 0
     out = capsys.readouterr().out
     assert out.startswith("note: ") and "report mode" in out and "temperatures F" in out
+
+
+def test_421c_rich_climb_flow_exceeds_the_maximum_by_hand():
+    """F-49: 300 -> 10,000 ft over 30 nmi at 150 kt and 7,000 lb, Table B-3's constants by hand."""
+    ac = fuelplan.load_aircraft("cessna_421c")
+    h1, h2, v, w = 300.0, 10000.0, 150.0, 7000.0
+    rho = float(fuelplan.isa_density(0.5 * (h1 + h2)))
+    vt = v * 6076.1155 / 3600.0
+    t = math.hypot(30 * 6076.1155, h2 - h1) / vt
+    q = rho * 215.0 * vt ** 2                                    # S_w = 215
+    fn = 0.0274935 * q / 2 + 2 * 0.0415015 * w ** 2 / q + w / (t * vt) * (h2 - h1)   # K1, K2
+    delta = math.exp(-0.57564 / t * 2 * (h2 - h1))               # K15
+    terms = [2.12978e-12 * (vt * fn) ** 2, 5.3845e-07 * vt * fn, 0.0798467]   # K18, K19, K20 (lb/s)
+    lean = 2.636e-07 * vt * fn + 0.0057675                       # K16, K17
+    flow = delta * lean + (1 - delta) * sum(terms)
+    core = float(fuelplan.segment_burn(ac, h1, h2, v, v, t, w, rho)) / t
+    assert core == pytest.approx(flow, rel=1e-9)
+    limit = float(fuelplan.max_fuel_flow(ac, 0.5 * (h1 + h2), "climb"))
+    assert [round(x * 3600) for x in terms] == [401, 443, 287]
+    assert round(flow * 3600) == 1131 and round(limit * 3600) == 606
+    assert terms[1] + terms[2] > limit      # even without K18 the rich flow is over the limit

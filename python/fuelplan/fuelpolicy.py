@@ -1,4 +1,4 @@
-"""Fuel planning for route files (issue 17): taxi, trip, reserve and alternate fuel, checked
+"""Fuel planning for route files (issue 17, FIDELITY F-48): taxi, trip, reserve and alternate fuel, checked
 against the fuel on board, the tanks' usable capacity and the maximum takeoff weight.
 
 Rules (each printed with its numbers in the plan):

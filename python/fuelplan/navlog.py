@@ -1,4 +1,4 @@
-"""The navigation log of a route plan (issue 17): one row a segment of the optimum path
+"""The navigation log of a route plan (issue 17, FIDELITY F-50): one row a segment of the optimum path
 (between two distance nodes), as a pilot's log prints it, with top of climb and top of
 descent and totals that are the sums of the rows.
 

@@ -23,11 +23,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .aircraft import Aircraft, load_aircraft, tomllib
-from .errors import FlightInputError
+from .errors import FlightInputError, FuelplanError
 from .flightfile import _check, _Lines, _NUM
 
 __all__ = ["RoutePoint", "Leg", "Route", "parse_route", "load_route", "is_route_file",
-           "hemispheric_ok", "level_offset", "magnetic_variation", "WMM_MODEL", "NMI_M"]
+           "hemispheric_ok", "level_offset", "wmm_model", "magnetic_variation", "WMM_MODEL", "NMI_M"]
 
 #: One international nautical mile, m.
 NMI_M = 1852.0
@@ -170,8 +170,7 @@ class Route:
 
     def legs(self) -> tuple[Leg, ...]:
         """Each leg's geodesic distance (nmi), initial true course and magnetic course."""
-        from geographiclib.geodesic import Geodesic
-
+        Geodesic = _geodesic()
         out = []
         for a, b in zip(self.points[:-1], self.points[1:]):
             g = Geodesic.WGS84.Inverse(a.lat, a.lon, b.lat, b.lon)
@@ -182,12 +181,18 @@ class Route:
         return tuple(out)
 
 
+def _geodesic():
+    try:
+        from geographiclib.geodesic import Geodesic
+    except ImportError:
+        raise FuelplanError("route files need geographiclib and pygeomag: pip install fuelplan[route]") from None
+    return Geodesic
+
+
 def magnetic_variation(lat: float, lon: float, when: _dt.datetime | None = None,
                        altitude_ft: float = 0.0) -> float:
     """Magnetic variation (deg, west-positive) at a point from the World Magnetic Model
     (:data:`WMM_MODEL`, pygeomag); ``when`` defaults to the model's epoch if not given."""
-    from pygeomag import GeoMag
-
     if when is None:
         year = 2025.0
     else:
@@ -207,10 +212,27 @@ _GEOMAG = None
 def _geomag():
     global _GEOMAG
     if _GEOMAG is None:
-        from pygeomag import GeoMag
+        try:
+            from pygeomag import GeoMag
+        except ImportError:
+            raise FuelplanError("route files need geographiclib and pygeomag: pip install fuelplan[route]") from None
 
         _GEOMAG = GeoMag()
     return _GEOMAG
+
+
+def wmm_model() -> str:
+    """The World Magnetic Model in use and its epoch, as pygeomag names them, e.g.
+    ``"WMM-2025 (epoch 2025.0, valid to 2030.0)"``."""
+    g = _geomag()
+    return f"{g.model} (epoch {g.life_span[0]:.1f}, valid to {g.life_span[1]:.1f})"
+
+
+def wmm_model() -> str:
+    """The World Magnetic Model in use and its epoch, as pygeomag names them, e.g.
+    ``"WMM-2025 (epoch 2025.0, valid to 2030.0)"``."""
+    g = _geomag()
+    return f"{g.model} (epoch {g.life_span[0]:.1f}, valid to {g.life_span[1]:.1f})"
 
 
 def level_offset(magnetic_course: float, rule: str = "IFR") -> float:

@@ -16,7 +16,7 @@ from . import _wrapped
 from .errors import FlightInputError, check_status
 from .flight import Plan
 from .fuelpolicy import FuelPlan, cruise_burn, fuel_capacity
-from .route import WMM_MODEL, NMI_M, Leg, Route, level_offset, load_route
+from .route import NMI_M, Leg, Route, level_offset, load_route, wmm_model
 
 __all__ = ["RoutePlan", "plan_route", "plan_route_file", "MODE_PHYSICAL"]
 
@@ -149,7 +149,7 @@ def plan_route(route: Route) -> RoutePlan:
                      f"({bulletin.use_from:%d %H%MZ}-{bulletin.use_to:%H%MZ}) was not checked; no ETAs")
     legs = route.legs()
     if any(pt.variation is None for pt in route.points[:-1]):
-        notes.append(f"magnetic variation from the World Magnetic Model {WMM_MODEL} (epoch 2025.0)"
+        notes.append(f"magnetic variation from the World Magnetic Model {wmm_model()}"
                      + (f" at {route.departure_time:%Y-%m-%d}" if route.departure_time else " at its epoch"))
     wp_dist = np.concatenate([[0.0], np.cumsum([leg.distance_nmi for leg in legs])])
     headings = [leg.true_course for leg in legs] + [legs[-1].true_course]
@@ -170,8 +170,9 @@ def plan_route(route: Route) -> RoutePlan:
             rule = f"{r['minutes']:.0f} min level at {alt:,.0f} ft, {tas:.0f} kt TAS, ISA, at the landing weight"
         alternate, arule = 0.0, "none"
         if route.alternate is not None:
-            from geographiclib.geodesic import Geodesic
+            from .route import _geodesic
 
+            Geodesic = _geodesic()
             a = route.alternate
             dist = Geodesic.WGS84.Inverse(route.arrival.lat, route.arrival.lon, a.lat, a.lon)["s12"] / NMI_M
             a_alt = route.alternate_altitude if route.alternate_altitude is not None else alt
@@ -196,7 +197,7 @@ def plan_route(route: Route) -> RoutePlan:
         fob = route.fuel_on_board
         zfw = route.zero_fuel_weight if route.zero_fuel_weight is not None else route.ramp_weight - fob
         takeoff = zfw + fob - taxi
-        # The dynamic program runs back from the landing weight: find the landing weight whose
+        # FIDELITY F-48: the dynamic program runs back from the landing weight: find the landing weight whose
         # optimum departure weight W(1,1,1) is the takeoff weight (the trip fuel depends on the
         # weight only weakly, so a few steps converge).
         landing = takeoff - 0.1 * fob
