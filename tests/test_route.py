@@ -384,3 +384,32 @@ def test_421c_rich_climb_flow_exceeds_the_maximum_by_hand():
     assert [round(x * 3600) for x in terms] == [401, 443, 287]
     assert round(flow * 3600) == 1131 and round(limit * 3600) == 606
     assert terms[1] + terms[2] > limit      # even without K18 the rich flow is over the limit
+
+
+def test_plot_title_fuel_is_the_sum_of_the_segment_burns(tmp_path):
+    matplotlib = pytest.importorskip("matplotlib")
+    from fuelplan.plots import plot_plan
+
+    plan = fuelplan.plan(fuelplan.load_flight(data_path("flights", "handbook_300nmi.toml")))
+    total = math.fsum(plan.segment_burn)
+    assert abs(total - (plan.departure_weight - plan.arrival_weight)) > 0.05  # the two differ here
+    with matplotlib.rc_context({"svg.fonttype": "none"}):
+        svg = plot_plan(plan, tmp_path / "p.svg").read_text()
+    assert f"burn {total:.1f} lb" in svg
+
+
+def test_readme_shows_the_route_file_and_its_navigation_log(capsys):
+    readme = (data_path("routes", "little_rock_atlanta.toml").parents[2] / "README.md")
+    if not readme.exists():
+        pytest.skip("README.md is not beside an installed package")
+    text = readme.read_text()
+    block = re.search(r"prints, leg by leg.*?```text\n(.*?)```", text, re.S).group(1)
+    assert main(["plan", str(ROUTE)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    for line in block.splitlines():
+        if line.strip():
+            assert line in out, line
+    # the route file shown is the shipped one, key for key
+    shown = re.search(r"`fixtures/routes/little_rock_atlanta.toml`:\n\n```toml\n(.*?)```", text, re.S).group(1)
+    parsed = fuelplan.parse_route(shown, "README", base=ROUTE.parent)
+    assert dataclasses.replace(parsed, source=str(ROUTE)) == load_route(ROUTE)

@@ -10,6 +10,8 @@ from .flight import Flight, Plan, Update, UpdatedPath, Waypoint, Weather, plan
 from .flightfile import FlightFile, load_flight, load_flight_file, parse_flight, parse_flight_file
 from .fuel import (density_from_temperature, idle_fuel_flow, isa_density, max_fuel_flow,
                    pressure_altitude, segment_burn)
+from .route import Route, RoutePoint, load_route, parse_route
+from .routeplan import RoutePlan, plan_route
 from .winds import Bulletin, Station, StationForecast, WindLevel, load_fb, read_fb, stations
 
 try:  # the one source of the version is meson.build (pyproject.toml: dynamic = ["version"])
@@ -18,6 +20,7 @@ except _metadata.PackageNotFoundError:  # pragma: no cover (a source tree not in
     __version__ = "unknown"
 
 __all__ = [
+    "Route", "RoutePoint", "RoutePlan", "load_route", "parse_route", "plan_route",
     "Flight", "Plan", "Update", "UpdatedPath", "Waypoint", "Weather", "plan",
     "FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file",
     "Aircraft", "available_aircraft", "load_aircraft",

@@ -66,7 +66,8 @@ def plot_plan(plan: Plan, path: str | Path) -> Path:
         ax.axvline(x, color="0.6", lw=0.8, ls=":")
     ax.set_ylabel("altitude (ft)")
     ax.set_title(f"{plan.flight.title}: departure weight {plan.departure_weight:.1f} lb, "
-                 f"burn {plan.departure_weight - plan.arrival_weight:.1f} lb ({plan.flight.mode} mode)")
+                 f"burn {float(np.sum(plan.segment_burn)):.1f} lb, the sum of the segments' "
+                 f"({plan.flight.mode} mode)")
     ax.legend(fontsize=8, loc="lower center")
 
     ax = axes[1]
