@@ -29,7 +29,8 @@ module fp_physical
   real(dp), parameter :: MPS_PER_KT = 1852.0_dp / 3600.0_dp
 
   public :: isa_temperature_k, isa_pressure, physical_density, density_altitude_of, &
-    level_weather, route_weather, mach_number, calibrated_airspeed, check_profiles
+    level_weather, route_weather, mach_number, calibrated_airspeed, check_profiles, &
+    altimeter_pressure_altitude
 
 contains
 
@@ -76,6 +77,18 @@ contains
       density_altitude_of = (ISA_H_TROP - log(r / rho11) * ISA_R * t11 / ISA_G0) / M_PER_FT
     end if
   end function density_altitude_of
+
+  !> The pressure altitude (ft) of a field at elevation elev (ft MSL) whose altimeter setting
+  !> is setting (inHg): the elevation plus the ISA pressure altitude of the setting's pressure,
+  !> the altimeter's own relation (an altimeter set to the setting reads the elevation).
+  !> FIDELITY F-53.
+  pure real(dp) function altimeter_pressure_altitude(elev, setting)
+    real(dp), intent(in) :: elev, setting
+    real(dp) :: p
+    p = setting * 3386.389_dp  ! Pa per inHg
+    altimeter_pressure_altitude = elev + ISA_T0 / ISA_LAPSE * (1.0_dp - (p / ISA_P0)**(ISA_R * ISA_LAPSE / ISA_G0)) &
+      / M_PER_FT
+  end function altimeter_pressure_altitude
 
   !> The speed of sound's Mach number of true airspeed tas (kt) at temperature temp_c (deg C).
   pure real(dp) function mach_number(tas, temp_c)

@@ -413,3 +413,17 @@ def test_readme_shows_the_route_file_and_its_navigation_log(capsys):
     shown = re.search(r"`fixtures/routes/little_rock_atlanta.toml`:\n\n```toml\n(.*?)```", text, re.S).group(1)
     parsed = fuelplan.parse_route(shown, "README", base=ROUTE.parent)
     assert dataclasses.replace(parsed, source=str(ROUTE)) == load_route(ROUTE)
+
+
+def test_altimeter_setting_converts_the_field_elevation(route):
+    # KLIT 266 ft with 30.12 inHg: pressure altitude = 266 + 145,442 (1 - (30.12/29.921)^0.190263)
+    # = 266 - 183.3 = 82.7 ft (the rule of thumb, 1,000 ft per inHg, gives 266 - 200 = 66).
+    pts = list(route.points)
+    pts[0] = dataclasses.replace(pts[0], altimeter=30.12)
+    expect = 266.0 + 145442.156 * (1 - (30.12 / 29.9212524) ** 0.190263)
+    assert pts[0].pressure_altitude == pytest.approx(expect, abs=0.5)
+    assert pts[0].pressure_altitude == pytest.approx(82.7, abs=0.1)
+    rp = plan_route(dataclasses.replace(route, points=tuple(pts)))
+    assert rp.navlog.legs[0]["pressure_altitude_start_ft"] == pytest.approx(expect, abs=0.5)
+    with pytest.raises(FlightInputError, match=r"^route\[1\]\.altimeter: only the departure"):
+        _parse(_route_text(**{'id = "MEM"': 'id = "MEM"\naltimeter = 30.0'}))

@@ -72,6 +72,7 @@ _POINT = {
     "variation": (False, _NUM, None),
     "min_altitude": (False, _NUM, None),
     "max_altitude": (False, _NUM, None),
+    "altimeter": (False, _NUM, "positive"),
 }
 _RESERVE = {
     "minutes": (False, _NUM, "nonnegative"),
@@ -112,6 +113,25 @@ class RoutePoint:
     min_altitude: float | None = None
     max_altitude: float | None = None
     station: str | None = None  #: the FB station id it was given by, if any
+    #: inHg: ``altitude`` is then the field elevation (ft MSL), converted to pressure altitude
+    altimeter: float | None = None
+
+    @property
+    def pressure_altitude(self) -> float | None:
+        """The point's pressure altitude (ft): ``altitude`` as given, or converted from the
+        field elevation with the altimeter setting by the core (FIDELITY F-53)."""
+        if self.altitude is None or self.altimeter is None:
+            return self.altitude
+        import numpy as np
+
+        from . import _wrapped
+        from .errors import check_status
+
+        hp = np.zeros(1)
+        status, message = _wrapped.Fuelplan_Api.field_pressure_altitude(
+            np.array([self.altitude]), np.array([self.altimeter]), hp)
+        check_status(status, message)
+        return float(hp[0])
 
 
 @dataclass(frozen=True)
@@ -384,8 +404,11 @@ def parse_route(text: str, source: str = "<route>", base: Path | None = None) ->
             if 0 < i and not last and key in pt:
                 raise FlightInputError(f"{where}{key}: only the departure and the arrival carry {key} "
                                        f"({lines.of(key)})")
-        extra = {k: float(pt[k]) for k in ("altitude", "velocity", "variation", "min_altitude", "max_altitude")
-                 if k in pt}
+        extra = {k: float(pt[k]) for k in ("altitude", "velocity", "variation", "min_altitude", "max_altitude",
+                                           "altimeter") if k in pt}
+        if "altimeter" in pt and (0 < i < len(doc["route"]) - 1):
+            raise FlightInputError(f"{where}altimeter: only the departure and the arrival carry an altimeter "
+                                   f"setting ({lines.of('altimeter', i)})")
         if last and ("min_altitude" in pt or "max_altitude" in pt):
             key = "min_altitude" if "min_altitude" in pt else "max_altitude"
             raise FlightInputError(f"{where}{key}: the arrival leaves no leg to bound ({lines.of(key)})")

@@ -102,7 +102,7 @@ def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) 
     dep, arr = route.departure, route.arrival
     evals, n2pct, mtow, status, message = _api.plan_physical(
         route.aircraft.engine_code, route.aircraft.ac, MODE_PHYSICAL, ceiling,
-        dep.altitude, dep.velocity, arr.altitude, arr.velocity, landing_weight,
+        dep.pressure_altitude, dep.velocity, arr.pressure_altitude, arr.velocity, landing_weight,
         1, alt, int(vel_given), vel, np.asarray(wp_dist, dtype=f64), np.asarray(headings, dtype=f64),
         np.zeros(len(wp_dist)), np.array([len(levels) for levels in weather], dtype=np.int32),
         np.array([lv.altitude_ft for lv in wx], dtype=f64), np.array([lv.direction_deg for lv in wx], dtype=f64),
@@ -113,8 +113,8 @@ def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) 
     check_status(status, message)
     # A Flight to carry the aircraft and title on the Plan (the core was given the route).
     shell = Flight(title=route.title[:25], aircraft=route.aircraft, mode="report", service_ceiling=ceiling,
-                   departure_altitude=dep.altitude, departure_velocity=dep.velocity,
-                   arrival_altitude=arr.altitude, arrival_velocity=arr.velocity,
+                   departure_altitude=dep.pressure_altitude, departure_velocity=dep.velocity,
+                   arrival_altitude=arr.pressure_altitude, arrival_velocity=arr.velocity,
                    landing_weight=landing_weight, altitude_nodes=tuple(alt), velocity_nodes=tuple(vel),
                    distance_nodes=p, waypoints=tuple(
                        Waypoint(float(d), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
