@@ -16,6 +16,7 @@ positive from the right); temperature and ISA deviation deg C; fuel flow lb/h; t
 from __future__ import annotations
 
 import csv
+import datetime as _dt
 import io
 import math
 from dataclasses import dataclass
@@ -106,8 +107,6 @@ class NavLog:
             event = ("TOC" if k == toc - 1 else "") + ("TOD" if k == tod and tod < nseg else "")
             eta = None
             if clock is not None:
-                import datetime as _dt
-
                 eta = (clock + _dt.timedelta(seconds=float(np.sum(time_s[:k + 1])))).strftime("%H%MZ")
             legs.append({
                 "from": names[k], "to": names[k + 1], "phase": phase, "event": event,
@@ -229,7 +228,7 @@ class NavLog:
                   f"  on board  {f.fuel_on_board:8.1f}" + ("   (as required: the file gives the landing weight)"
                                                          if f.given == "landing_weight" else ""),
                   f"  extra     {round(f.fuel_on_board, 1) - required:8.1f}   (on board - required)",
-                  f"  usable capacity " + (f"{f.capacity:.1f} lb ({f.capacity_source})" if f.capacity else "not given"),
+                  "  usable capacity " + (f"{f.capacity:.1f} lb ({f.capacity_source})" if f.capacity else "not given"),
                   f"WEIGHTS (lb): ramp {f.ramp_weight:.1f}, takeoff {f.takeoff_weight:.1f}, landing {f.landing_weight:.1f}, "
                   f"zero fuel {f.zero_fuel_weight:.1f}, MTOW {f.mtow:.1f}"]
         for w in f.warnings:

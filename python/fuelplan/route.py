@@ -18,8 +18,8 @@ temperatures deg C; weights and fuel lb; times UTC.
 from __future__ import annotations
 
 import datetime as _dt
-import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 from .aircraft import Aircraft, load_aircraft, tomllib
@@ -27,7 +27,7 @@ from .errors import FlightInputError, FuelplanError
 from .flightfile import _check, _Lines, _NUM
 
 __all__ = ["RoutePoint", "Leg", "Route", "parse_route", "load_route", "is_route_file",
-           "hemispheric_ok", "level_offset", "wmm_model", "magnetic_variation", "WMM_MODEL", "NMI_M"]
+           "hemispheric_ok", "level_offset", "wmm_model", "magnetic_variation", "NMI_M"]
 
 #: One international nautical mile, m.
 NMI_M = 1852.0
@@ -92,8 +92,6 @@ _ALTERNATE = {
 #: Every key of a route file, by table.
 ROUTE_KEYS = {"": _TOP, "nodes": _NODES, "route": _POINT, "reserve": _RESERVE, "alternate": _ALTERNATE}
 
-#: The World Magnetic Model pygeomag carries, named in every plan that uses it.
-WMM_MODEL = "WMM-2025"
 
 
 @dataclass(frozen=True)
@@ -212,9 +210,9 @@ def _geodesic():
 def magnetic_variation(lat: float, lon: float, when: _dt.datetime | None = None,
                        altitude_ft: float = 0.0) -> float:
     """Magnetic variation (deg, west-positive) at a point from the World Magnetic Model
-    (:data:`WMM_MODEL`, pygeomag); ``when`` defaults to the model's epoch if not given."""
+    (pygeomag, :func:`wmm_model`); ``when`` defaults to the model's epoch if not given."""
     if when is None:
-        year = 2025.0
+        year = float(_geomag().life_span[0])
     else:
         start = _dt.datetime(when.year, 1, 1, tzinfo=when.tzinfo)
         end = _dt.datetime(when.year + 1, 1, 1, tzinfo=when.tzinfo)
@@ -226,26 +224,13 @@ def magnetic_variation(lat: float, lon: float, when: _dt.datetime | None = None,
     return -float(result.d)  # WMM's declination is east-positive
 
 
-_GEOMAG = None
-
-
+@lru_cache(maxsize=1)
 def _geomag():
-    global _GEOMAG
-    if _GEOMAG is None:
-        try:
-            from pygeomag import GeoMag
-        except ImportError:
-            raise FuelplanError("route files need geographiclib and pygeomag: pip install fuelplan[route]") from None
-
-        _GEOMAG = GeoMag()
-    return _GEOMAG
-
-
-def wmm_model() -> str:
-    """The World Magnetic Model in use and its epoch, as pygeomag names them, e.g.
-    ``"WMM-2025 (epoch 2025.0, valid to 2030.0)"``."""
-    g = _geomag()
-    return f"{g.model} (epoch {g.life_span[0]:.1f}, valid to {g.life_span[1]:.1f})"
+    try:
+        from pygeomag import GeoMag
+    except ImportError:
+        raise FuelplanError("route files need geographiclib and pygeomag: pip install fuelplan[route]") from None
+    return GeoMag()
 
 
 def wmm_model() -> str:
@@ -269,8 +254,8 @@ def level_offset(magnetic_course: float, rule: str = "IFR") -> float:
 def hemispheric_ok(altitude_ft: float, magnetic_course: float, rule: str = "IFR") -> bool:
     """True when a level cruise at ``altitude_ft`` (pressure altitude) on ``magnetic_course``
     keeps the hemispheric rule (:func:`level_offset`)."""
-    return math.isclose((altitude_ft - level_offset(magnetic_course, rule)) % 2000.0, 0.0, abs_tol=1e-6) \
-        or math.isclose((altitude_ft - level_offset(magnetic_course, rule)) % 2000.0, 2000.0, abs_tol=1e-6)
+    r = (altitude_ft - level_offset(magnetic_course, rule)) % 2000.0
+    return min(r, 2000.0 - r) <= 1e-6
 
 
 def is_route_file(text: str) -> bool:

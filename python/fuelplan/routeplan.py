@@ -139,8 +139,8 @@ def plan_route(route: Route) -> RoutePlan:
     """Plan ``route`` in the physical mode; see the module docstring."""
     from .winds import load_fb
 
-    notes: list[str] = [f"mode physical: pressure altitudes (ft), temperatures C, winds and courses true; "
-                        f"density from the ISA pressure and the forecast temperature"]
+    notes: list[str] = ["mode physical: pressure altitudes (ft), temperatures C, winds and courses true; "
+                        "density from the ISA pressure and the forecast temperature"]
     bulletin = load_fb(route.weather)
     if route.departure_time is not None:
         bulletin.check_time(route.departure_time)
