@@ -427,3 +427,10 @@ def test_altimeter_setting_converts_the_field_elevation(route):
     assert rp.navlog.legs[0]["pressure_altitude_start_ft"] == pytest.approx(expect, abs=0.5)
     with pytest.raises(FlightInputError, match=r"^route\[1\]\.altimeter: only the departure"):
         _parse(_route_text(**{'id = "MEM"': 'id = "MEM"\naltimeter = 30.0'}))
+
+
+def test_departure_outside_the_magnetic_model(route):
+    import datetime as dt
+
+    with pytest.raises(FlightInputError, match=r"^departure_time: WMM-2025 .* cannot give the variation for 2031"):
+        dataclasses.replace(route, departure_time=dt.datetime(2031, 6, 1, tzinfo=dt.timezone.utc)).legs()

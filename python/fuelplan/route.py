@@ -220,7 +220,7 @@ def magnetic_variation(lat: float, lon: float, when: _dt.datetime | None = None,
     try:
         result = _geomag().calculate(glat=lat, glon=lon, alt=altitude_ft * 0.3048 / 1000.0, time=year)
     except Exception as exc:  # pygeomag raises for a date outside the model's life span
-        raise FlightInputError(f"departure_time: {WMM_MODEL} cannot give the variation for {year:.2f}: {exc}") from None
+        raise FlightInputError(f"departure_time: {wmm_model()} cannot give the variation for {year:.2f}: {exc}") from None
     return -float(result.d)  # WMM's declination is east-positive
 
 
