@@ -434,3 +434,25 @@ def test_departure_outside_the_magnetic_model(route):
 
     with pytest.raises(FlightInputError, match=r"^departure_time: WMM-2025 .* cannot give the variation for 2031"):
         dataclasses.replace(route, departure_time=dt.datetime(2031, 6, 1, tzinfo=dt.timezone.utc)).legs()
+
+
+def test_ramp_weight_landing_weight_and_alternate_by_station_id():
+    ramp = _parse(_route_text(**{"zero_fuel_weight = 10200.0": "ramp_weight = 12400.0",
+                                 'name = "KBHM"                          # Birmingham: by coordinates\n'
+                                 'lat = 33.5629\nlon = -86.7535': 'id = "BHM"'}))
+    assert ramp.alternate.station == "BHM" and ramp.ramp_weight == 12400.0
+    rp = plan_route(ramp)
+    assert rp.fuel.zero_fuel_weight == pytest.approx(10200.0)
+    assert rp.plan.departure_weight == pytest.approx(12340.0, abs=1e-4)
+    # the report's input instead: the landing weight carries reserve and alternate fuel
+    lw = plan_route(dataclasses.replace(ramp, ramp_weight=None, fuel_on_board=None, landing_weight=11500.0))
+    f = lw.fuel
+    assert f.given == "landing_weight" and f.landing_weight == pytest.approx(11500.0)
+    assert f.fuel_on_board == pytest.approx(f.taxi + f.trip + f.reserve + f.alternate)
+    assert f.zero_fuel_weight == pytest.approx(11500.0 - f.reserve - f.alternate)
+    assert lw.plan.arrival_weight == 11500.0
+
+
+def test_a_fixed_reserve(route):
+    rp = plan_route(dataclasses.replace(route, reserve={"fuel": 400.0}))
+    assert rp.fuel.reserve == 400.0 and rp.fuel.reserve_rule == "fixed 400.0 lb"
