@@ -198,10 +198,9 @@ def test_to_dataframe_without_pandas_names_the_extra(sample_plan, monkeypatch):
 
 # ---- the layers of docs/architecture.md -----------------------------------------------------
 
-LAYERS = ["errors", "_data", "_extras", "aircraft", "fuel", "flight", "flightfile", "winds", "section7",
-          "tables", "logbook", "review", "adapt", "performance", "turbojet_fit", "compare_aircraft", "procedures",
-          "report",
-          "export", "plots", "apple2", "replay", "cli"]
+LAYERS = ["errors", "_data", "_extras", "aircraft", "fuel", "flight", "flightfile", "winds", "route",
+          "fuelpolicy", "navlog", "routeplan", "section7", "tables", "logbook", "review", "adapt", "performance",
+          "turbojet_fit", "compare_aircraft", "procedures", "report", "export", "plots", "apple2", "replay", "cli"]
 
 
 def test_modules_import_only_lower_layers():

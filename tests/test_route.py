@@ -17,6 +17,7 @@ import pytest
 import fuelplan
 from fuelplan import FlightInputError
 from fuelplan._data import data_path
+from fuelplan import export, report
 from fuelplan.cli import main
 from fuelplan.route import hemispheric_ok, load_route, parse_route
 from fuelplan.routeplan import plan_route
@@ -152,7 +153,7 @@ def test_route_is_planned_in_physical_mode_over_fb_stations(route, planned):
     assert route.mode == "physical"
     assert [p.station for p in route.points[1:3]] == ["MEM", "BHM"]
     assert len(route.points) == 4
-    log = planned.navlog.to_json()
+    log = export.navlog_json(planned)
     assert log["mode"] == "physical"
     assert set(log["legs"][0]) >= {"distance_nmi", "true_course", "pressure_altitude_ft", "tas_kt", "cas_kt",
                                    "mach", "ground_speed_kt", "headwind_kt", "crosswind_kt", "temperature_c",
@@ -206,7 +207,7 @@ def test_departure_and_arrival_at_the_altitudes_given(planned):
     assert legs[0]["pressure_altitude_start_ft"] == 266.0
     assert legs[-1]["pressure_altitude_ft"] == 1026.0
     assert planned.plan.tas[0] == 160.0 and planned.plan.tas[-1] == 160.0
-    text = planned.navlog.format()
+    text = report.navlog_report(planned)
     rows = [line for line in text.splitlines() if line.split()[:1] in (["KLIT"], ["BHM+87"]) and "nmi" not in line]
     assert "266>" in rows[0] and ">1026" in rows[-1]
 
@@ -241,15 +242,14 @@ def test_leg_altitude_band_is_respected(route):
 
 
 def test_printed_totals_equal_the_sums(planned):
-    log = planned.navlog
-    js = log.to_json()
+    js = export.navlog_json(planned)
     assert js["trip_fuel_lb"] == math.fsum(leg["fuel_lb"] for leg in js["legs"])
     assert js["trip_time_min"] == math.fsum(leg["time_min"] for leg in js["legs"])
     assert js["total_distance_nmi"] == pytest.approx(sum(leg.distance_nmi for leg in planned.legs), rel=1e-12)
     assert js["legs"][-1]["fuel_remaining_lb"] == pytest.approx(
         planned.fuel.fuel_on_board - planned.fuel.taxi - js["trip_fuel_lb"], abs=1e-9)
     # the printed rows and the TOTAL line
-    text = log.format()
+    text = report.navlog_report(planned)
     lines = text.splitlines()
     start = next(i for i, line in enumerate(lines) if line.split()[:2] == ["FROM", "TO"])
     end = next(i for i, line in enumerate(lines) if line.strip().startswith("TOTAL"))

@@ -9,12 +9,15 @@ import io
 
 from .compare_aircraft import path_speeds
 from .flight import Plan
+from .navlog import LEG_KEYS
 from .review import Review, nmi_per_lb
+from .routeplan import RoutePlan
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 from .turbojet_fit import accuracy_pct as _pct, summary as _summary
 
 __all__ = ["plan_json", "plan_csv", "restricted_json", "restricted_csv", "method_comparison_json",
-           "ridge_toml", "review_json", "performance_json", "turbojet_toml", "aircraft_comparison_json", "procedures_json"]
+           "ridge_toml", "review_json", "performance_json", "turbojet_toml", "aircraft_comparison_json",
+           "procedures_json", "navlog_json", "navlog_csv"]
 
 COLUMNS = ["node", "distance_nmi", "altitude_node", "velocity_node", "density_altitude_ft",
            "pressure_altitude_ft", "tas_kt", "weight_lb", "iop", "iflag", "segment_burn_lb",
@@ -253,3 +256,38 @@ def procedures_json(kind: str, cases: list) -> list[dict]:
                         "time_s": round(c.time_s, 3), "optimal_range_m": round(c.optimal_range_m, 1),
                         "optimal_time_s": round(c.optimal_time_s, 3)})
     return out
+
+
+
+
+def navlog_json(route_plan: RoutePlan) -> dict:
+    """The navigation log as JSON: ``legs`` (:data:`~fuelplan.navlog.LEG_KEYS`), the totals
+    (each the sum of the legs), the fuel, the route's legs and the notes (FIDELITY F-50)."""
+    rp = route_plan
+    log = rp.navlog
+    return {
+        "title": log.title, "mode": "physical", "aircraft": rp.route.aircraft.name,
+        "weather": str(rp.route.weather.name),
+        "departure_time": rp.route.departure_time.isoformat() if rp.route.departure_time else None,
+        "units": {"distance": "nmi", "course": "deg (true; magnetic = true + variation, variation west-positive)",
+                  "altitude": "ft pressure altitude", "speed": "kt", "temperature": "C",
+                  "fuel": "lb", "fuel_flow": "lb/h", "time": "min"},
+        "legs": list(log.legs),
+        "total_distance_nmi": log.total_distance_nmi,
+        "trip_fuel_lb": log.trip_fuel_lb, "trip_time_min": log.trip_time_min,
+        "fuel": rp.fuel.as_dict(),
+        "route": [{"name": leg.start.name, "to": leg.end.name, "distance_nmi": leg.distance_nmi,
+                   "true_course": leg.true_course, "variation": leg.variation,
+                   "magnetic_course": leg.magnetic_course} for leg in rp.legs],
+        "notes": list(rp.notes),
+    }
+
+
+def navlog_csv(route_plan: RoutePlan) -> str:
+    """The navigation log's legs as CSV, one row a leg, the columns of ``LEG_KEYS``."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(LEG_KEYS), lineterminator="\n")
+    writer.writeheader()
+    for leg in route_plan.navlog.legs:
+        writer.writerow(leg)
+    return buf.getvalue()

@@ -20,7 +20,7 @@ reserve + alternate, or a takeoff weight above MTOW, is a warning that says by h
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from .aircraft import tomllib
@@ -83,7 +83,7 @@ def cruise_burn(aircraft, altitude_ft: float, tas_kt: float, minutes: float, wei
     return max(burn, float(idle_fuel_flow(aircraft)) * t)
 
 
-@dataclass
+@dataclass(frozen=True)
 class FuelPlan:
     """The fuel of a route plan, lb. ``warnings`` say by how much a rule is broken."""
 
@@ -102,7 +102,14 @@ class FuelPlan:
     zero_fuel_weight: float
     mtow: float
     given: str                    #: "fuel_on_board" or "landing_weight"
-    warnings: list[str] = field(default_factory=list)
+    warnings: tuple[str, ...] = ()
+
+    @classmethod
+    def checked(cls, **values) -> "FuelPlan":
+        """The fuel plan of ``values``, raising for fuel that cannot work and carrying a
+        warning for each rule broken (see :meth:`check`)."""
+        plan = cls(**values)
+        return cls(**values, warnings=tuple(plan.check()))
 
     @property
     def required(self) -> float:
@@ -118,8 +125,9 @@ class FuelPlan:
     def landing_fuel(self) -> float:
         return self.fuel_on_board - self.taxi - self.trip
 
-    def check(self) -> None:
-        """Errors for fuel that cannot work, warnings (appended) for rules broken."""
+    def check(self) -> list[str]:
+        """Errors for fuel that cannot work; the warnings for rules broken, each by how much."""
+        warnings = []
         if self.capacity is not None and self.fuel_on_board > self.capacity + 1e-9:
             raise FlightInputError(
                 f"fuel_on_board: {self.fuel_on_board:.1f} lb is {self.fuel_on_board - self.capacity:.1f} lb "
@@ -129,13 +137,14 @@ class FuelPlan:
                 f"fuel_on_board: {self.fuel_on_board:.1f} lb is {self.taxi + self.trip - self.fuel_on_board:.1f} lb "
                 f"short of taxi and trip fuel ({self.taxi:.1f} + {self.trip:.1f} lb)")
         if self.extra < -1e-9:
-            self.warnings.append(
+            warnings.append(
                 f"FUEL SHORT: {self.fuel_on_board:.1f} lb on board is {-self.extra:.1f} lb less than the "
                 f"{self.required:.1f} lb required (taxi + trip + reserve + alternate)")
         if self.takeoff_weight > self.mtow:
-            self.warnings.append(
+            warnings.append(
                 f"ABOVE MTOW: takeoff weight {self.takeoff_weight:.1f} lb is {self.takeoff_weight - self.mtow:.1f} lb "
                 f"above the maximum takeoff weight {self.mtow:.1f} lb")
+        return warnings
 
     def as_dict(self) -> dict:
         return {

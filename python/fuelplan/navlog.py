@@ -15,15 +15,14 @@ positive from the right); temperature and ISA deviation deg C; fuel flow lb/h; t
 
 from __future__ import annotations
 
-import csv
 import datetime as _dt
-import io
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import _wrapped
+from ._extras import require
 from .errors import check_status
 
 __all__ = ["NavLog", "LEG_KEYS"]
@@ -44,13 +43,14 @@ def _isa_c(hp):
     return 15.0 - 0.0065 * np.minimum(np.asarray(hp) * 0.3048, 11000.0)
 
 
-@dataclass
+@dataclass(frozen=True)
 class NavLog:
-    """The navigation log: ``legs`` (a list of dicts with :data:`LEG_KEYS`), the totals, the
-    fuel plan and the notes."""
+    """The navigation log: ``legs`` (a tuple of dicts with :data:`LEG_KEYS`) and the totals,
+    each the sum of the legs; ``route_plan`` the plan it logs. Text: ``report.navlog_report``;
+    JSON and CSV: ``export.navlog_json``, ``export.navlog_csv``."""
 
     title: str
-    legs: list[dict]
+    legs: tuple
     route_plan: object
 
     @classmethod
@@ -119,7 +119,7 @@ class NavLog:
                 "fuel_flow_lb_h": float(burn[k] / time_s[k] * 3600.0), "time_min": float(time_s[k] / 60.0),
                 "eta": eta, "fuel_lb": float(burn[k]), "fuel_remaining_lb": remaining,
             })
-        return cls(rp.route.title, legs, rp)
+        return cls(rp.route.title, tuple(legs), rp)
 
     @staticmethod
     def _node_names(rp, d):
@@ -147,95 +147,8 @@ class NavLog:
     def trip_fuel_lb(self) -> float:
         return math.fsum(leg["fuel_lb"] for leg in self.legs)
 
-    def to_json(self) -> dict:
-        rp = self.route_plan
-        return {
-            "title": self.title, "mode": "physical", "aircraft": rp.route.aircraft.name,
-            "weather": str(rp.route.weather.name),
-            "departure_time": rp.route.departure_time.isoformat() if rp.route.departure_time else None,
-            "units": {"distance": "nmi", "course": "deg (true; magnetic = true + variation, variation west-positive)",
-                      "altitude": "ft pressure altitude", "speed": "kt", "temperature": "C",
-                      "fuel": "lb", "fuel_flow": "lb/h", "time": "min"},
-            "legs": self.legs,
-            "total_distance_nmi": self.total_distance_nmi,
-            "trip_fuel_lb": self.trip_fuel_lb, "trip_time_min": self.trip_time_min,
-            "fuel": rp.fuel.as_dict(),
-            "route": [{"name": leg.start.name, "to": leg.end.name, "distance_nmi": leg.distance_nmi,
-                       "true_course": leg.true_course, "variation": leg.variation,
-                       "magnetic_course": leg.magnetic_course} for leg in rp.legs],
-            "notes": list(rp.notes),
-        }
-
-    def to_csv(self) -> str:
-        buf = io.StringIO()
-        writer = csv.DictWriter(buf, fieldnames=list(LEG_KEYS), lineterminator="\n")
-        writer.writeheader()
-        for leg in self.legs:
-            writer.writerow(leg)
-        return buf.getvalue()
-
     def to_dataframe(self):
-        """The legs as a pandas DataFrame (pandas must be installed)."""
-        import pandas as pd
+        """The legs as a pandas DataFrame (the ``dataframe`` extra)."""
+        pd = require("pandas", "dataframe", "NavLog.to_dataframe")
+        return pd.DataFrame(list(self.legs), columns=list(LEG_KEYS))
 
-        return pd.DataFrame(self.legs, columns=list(LEG_KEYS))
-
-    def format(self) -> str:
-        """The printed log. Each printed total is the sum of the printed rows above it."""
-        rp = self.route_plan
-        r = rp.route
-        lines = [f"NAVIGATION LOG  {r.title}", f"aircraft {r.aircraft.name}; weather {r.weather.name} "
-                 f"(valid {rp.bulletin.valid:%d %H%MZ}, for use {rp.bulletin.use_from:%H%M}-{rp.bulletin.use_to:%H%MZ})"
-                 + (f"; departure {r.departure_time:%Y-%m-%d %H%MZ}" if r.departure_time else ""),
-                 "units: nmi; deg (TC true, MC magnetic = TC + variation, west-positive); ft pressure altitude; "
-                 "kt; C; lb; lb/h; min", ""]
-        lines.append("route legs (WGS-84 geodesic):")
-        for leg in rp.legs:
-            lines.append(f"  {leg.start.name:>6} - {leg.end.name:<6} {leg.distance_nmi:7.1f} nmi  TC {leg.true_course:5.1f}"
-                         f"  VAR {leg.variation:+5.1f}  MC {leg.magnetic_course:5.1f}")
-        lines.append("")
-        head = (f"{'FROM':>9} {'TO':>9} {'DIST':>6} {'TC':>5} {'MC':>5} {'ALT':>11} {'TAS':>4} {'CAS':>4} {'MACH':>5} "
-                f"{'GS':>4} {'HW':>5} {'XW':>5} {'TEMP':>5} {'ISA':>4} {'FF':>5} {'TIME':>5} {'ETA':>5} {'FUEL':>6} "
-                f"{'REM':>7}")
-        lines.append(head)
-        sums = {"distance_nmi": 0.0, "time_min": 0.0, "fuel_lb": 0.0}
-        fmt = {"distance_nmi": 1, "time_min": 1, "fuel_lb": 1}
-        for leg in self.legs:
-            for key in sums:
-                sums[key] += round(leg[key], fmt[key])
-            a0, a1 = leg["pressure_altitude_start_ft"], leg["pressure_altitude_ft"]
-            alt = _alt(a1) if a0 == a1 else f"{_alt(a0)}>{_alt(a1)}"
-            lines.append(
-                f"{leg['from']:>9} {leg['to']:>9} {leg['distance_nmi']:6.1f} {leg['true_course']:5.1f} "
-                f"{leg['magnetic_course']:5.1f} {alt:>11} {leg['tas_kt']:4.0f} {leg['cas_kt']:4.0f} {leg['mach']:5.3f} "
-                f"{leg['ground_speed_kt']:4.0f} {leg['headwind_kt']:+5.0f} {leg['crosswind_kt']:+5.0f} "
-                f"{leg['temperature_c']:+5.0f} {leg['isa_deviation_c']:+4.0f} {leg['fuel_flow_lb_h']:5.0f} "
-                f"{leg['time_min']:5.1f} {leg['eta'] or '':>5} {leg['fuel_lb']:6.1f} {leg['fuel_remaining_lb']:7.1f}"
-                + (f"  {leg['event']}" if leg["event"] else ""))
-        lines.append(f"{'TOTAL':>19} {sums['distance_nmi']:6.1f}{'':>65}{sums['time_min']:5.1f} {'':>5} "
-                     f"{sums['fuel_lb']:6.1f}")
-        lines.append("(totals are the sums of the printed rows; ALT: FLnnn at and above 18,000 ft, else ft; "
-                     "HW headwind +, XW from the right +)")
-        f = rp.fuel
-        required = round(round(f.taxi, 1) + sums["fuel_lb"] + round(f.reserve, 1) + round(f.alternate, 1), 1)
-        lines += ["", "FUEL (lb)",
-                  f"  taxi      {f.taxi:8.1f}",
-                  f"  trip      {sums['fuel_lb']:8.1f}   (the sum of the legs)",
-                  f"  reserve   {f.reserve:8.1f}   ({f.reserve_rule})",
-                  f"  alternate {f.alternate:8.1f}   ({f.alternate_rule})",
-                  f"  required  {required:8.1f}"
-                  "   (taxi + trip + reserve + alternate)",
-                  f"  on board  {f.fuel_on_board:8.1f}" + ("   (as required: the file gives the landing weight)"
-                                                         if f.given == "landing_weight" else ""),
-                  f"  extra     {round(f.fuel_on_board, 1) - required:8.1f}   (on board - required)",
-                  "  usable capacity " + (f"{f.capacity:.1f} lb ({f.capacity_source})" if f.capacity else "not given"),
-                  f"WEIGHTS (lb): ramp {f.ramp_weight:.1f}, takeoff {f.takeoff_weight:.1f}, landing {f.landing_weight:.1f}, "
-                  f"zero fuel {f.zero_fuel_weight:.1f}, MTOW {f.mtow:.1f}"]
-        for w in f.warnings:
-            lines.append(f"WARNING: {w}")
-        lines += [""] + [f"note: {n}" for n in rp.notes]
-        return "\n".join(lines) + "\n"
-
-
-def _alt(h: float) -> str:
-    return f"FL{h / 100:03.0f}" if h >= 18000.0 else f"{h:.0f}"

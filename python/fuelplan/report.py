@@ -1,6 +1,7 @@
 """Text reports: the printer output of the Apple II program (E.1.3) in the layout of
 Table D-1, the Section 7 reports (restricted-move plan, comparison of the planners, ridge
-fit) in the same manner, and the table of a decoded winds-aloft bulletin.
+fit) in the same manner, the table of a decoded winds-aloft bulletin, and the navigation log
+of a route plan (issue 17).
 
 Numbers are written with the printed field widths of Table D-1 (the Apple II's FORTRAN
 formats as the sample shows them), so a replay can be compared with the printed table
@@ -14,6 +15,7 @@ import numpy as np
 from .compare_aircraft import path_speeds
 from .flight import Flight, Plan, UpdatedPath
 from .review import Review, nmi_per_lb
+from .routeplan import RoutePlan
 from .section7 import MethodComparison, RestrictedPlan, RidgeFit
 from .turbojet_fit import summary as _fit_summary
 from .winds import Bulletin
@@ -21,7 +23,7 @@ from .winds import Bulletin
 __all__ = ["waypoint_echo", "node_lists", "results", "path_fuel_burn", "updated_path", "full_report",
            "restricted_report", "method_comparison_report", "ridge_fit_report", "winds_report",
            "review_report", "performance_report", "turbojet_fit_report", "speeds_section",
-           "aircraft_comparison_report", "procedures_report"]
+           "aircraft_comparison_report", "procedures_report", "navlog_report", "assumed_mode_note"]
 
 
 def waypoint_echo(flight: Flight) -> list[str]:
@@ -367,3 +369,78 @@ def procedures_report(kind: str, cases: list) -> str:
                          f" {c.optimal_range_m:11.1f} {c.optimal_time_s:8.2f} |"
                          f" {c.range_m - c.optimal_range_m:8.1f} {c.time_s - c.optimal_time_s:8.2f}")
     return "\n".join(lines) + "\n"
+
+
+
+
+
+
+def navlog_report(route_plan: RoutePlan) -> str:
+    """The navigation log of a route plan (FIDELITY F-50): the legs, the log's rows, TOC and
+    TOD, the fuel and the notes. Each printed total is the sum of the printed rows above it."""
+    rp = route_plan
+    log = rp.navlog
+    r = rp.route
+    lines = [f"NAVIGATION LOG  {r.title}", f"aircraft {r.aircraft.name}; weather {r.weather.name} "
+             f"(valid {rp.bulletin.valid:%d %H%MZ}, for use {rp.bulletin.use_from:%H%M}-{rp.bulletin.use_to:%H%MZ})"
+             + (f"; departure {r.departure_time:%Y-%m-%d %H%MZ}" if r.departure_time else ""),
+             "units: nmi; deg (TC true, MC magnetic = TC + variation, west-positive); ft pressure altitude; "
+             "kt; C; lb; lb/h; min", ""]
+    lines.append("route legs (WGS-84 geodesic):")
+    for leg in rp.legs:
+        lines.append(f"  {leg.start.name:>6} - {leg.end.name:<6} {leg.distance_nmi:7.1f} nmi  TC {leg.true_course:5.1f}"
+                     f"  VAR {leg.variation:+5.1f}  MC {leg.magnetic_course:5.1f}")
+    lines.append("")
+    head = (f"{'FROM':>9} {'TO':>9} {'DIST':>6} {'TC':>5} {'MC':>5} {'ALT':>11} {'TAS':>4} {'CAS':>4} {'MACH':>5} "
+            f"{'GS':>4} {'HW':>5} {'XW':>5} {'TEMP':>5} {'ISA':>4} {'FF':>5} {'TIME':>5} {'ETA':>5} {'FUEL':>6} "
+            f"{'REM':>7}")
+    lines.append(head)
+    sums = {"distance_nmi": 0.0, "time_min": 0.0, "fuel_lb": 0.0}
+    fmt = {"distance_nmi": 1, "time_min": 1, "fuel_lb": 1}
+    for leg in log.legs:
+        for key in sums:
+            sums[key] += round(leg[key], fmt[key])
+        a0, a1 = leg["pressure_altitude_start_ft"], leg["pressure_altitude_ft"]
+        alt = _alt(a1) if a0 == a1 else f"{_alt(a0)}>{_alt(a1)}"
+        lines.append(
+            f"{leg['from']:>9} {leg['to']:>9} {leg['distance_nmi']:6.1f} {leg['true_course']:5.1f} "
+            f"{leg['magnetic_course']:5.1f} {alt:>11} {leg['tas_kt']:4.0f} {leg['cas_kt']:4.0f} {leg['mach']:5.3f} "
+            f"{leg['ground_speed_kt']:4.0f} {leg['headwind_kt']:+5.0f} {leg['crosswind_kt']:+5.0f} "
+            f"{leg['temperature_c']:+5.0f} {leg['isa_deviation_c']:+4.0f} {leg['fuel_flow_lb_h']:5.0f} "
+            f"{leg['time_min']:5.1f} {leg['eta'] or '':>5} {leg['fuel_lb']:6.1f} {leg['fuel_remaining_lb']:7.1f}"
+            + (f"  {leg['event']}" if leg["event"] else ""))
+    lines.append(f"{'TOTAL':>19} {sums['distance_nmi']:6.1f}{'':>65}{sums['time_min']:5.1f} {'':>5} "
+                 f"{sums['fuel_lb']:6.1f}")
+    lines.append("(totals are the sums of the printed rows; ALT: FLnnn at and above 18,000 ft, else ft; "
+                 "HW headwind +, XW from the right +)")
+    f = rp.fuel
+    required = round(round(f.taxi, 1) + sums["fuel_lb"] + round(f.reserve, 1) + round(f.alternate, 1), 1)
+    lines += ["", "FUEL (lb)",
+              f"  taxi      {f.taxi:8.1f}",
+              f"  trip      {sums['fuel_lb']:8.1f}   (the sum of the legs)",
+              f"  reserve   {f.reserve:8.1f}   ({f.reserve_rule})",
+              f"  alternate {f.alternate:8.1f}   ({f.alternate_rule})",
+              f"  required  {required:8.1f}"
+              "   (taxi + trip + reserve + alternate)",
+              f"  on board  {f.fuel_on_board:8.1f}" + ("   (as required: the file gives the landing weight)"
+                                                     if f.given == "landing_weight" else ""),
+              f"  extra     {round(f.fuel_on_board, 1) - required:8.1f}   (on board - required)",
+              "  usable capacity " + (f"{f.capacity:.1f} lb ({f.capacity_source})" if f.capacity else "not given"),
+              f"WEIGHTS (lb): ramp {f.ramp_weight:.1f}, takeoff {f.takeoff_weight:.1f}, landing {f.landing_weight:.1f}, "
+              f"zero fuel {f.zero_fuel_weight:.1f}, MTOW {f.mtow:.1f}"]
+    for w in f.warnings:
+        lines.append(f"WARNING: {w}")
+    lines += [""] + [f"note: {n}" for n in rp.notes]
+    return "\n".join(lines) + "\n"
+
+
+def _alt(h: float) -> str:
+    return f"FL{h / 100:03.0f}" if h >= 18000.0 else f"{h:.0f}"
+
+
+def assumed_mode_note(source) -> str:
+    """The first line of a report-form flight file's plan when the file names no mode
+    (FIDELITY F-52): the mode and the units assumed."""
+    return (f"note: {source} names no mode: planned in report mode (the report's text), in the report's "
+            "units: altitudes density altitude ft, temperatures F, headings magnetic courses, variation "
+            "west-positive (magnetic = true + variation), speeds TAS kt, weights lb")

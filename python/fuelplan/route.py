@@ -23,7 +23,8 @@ from functools import lru_cache
 from pathlib import Path
 
 from .aircraft import Aircraft, load_aircraft, tomllib
-from .errors import FlightInputError, FuelplanError
+from ._extras import require
+from .errors import FlightInputError
 from .flightfile import _check, _Lines, _NUM
 
 __all__ = ["RoutePoint", "Leg", "Route", "parse_route", "load_route", "is_route_file",
@@ -200,11 +201,7 @@ class Route:
 
 
 def _geodesic():
-    try:
-        from geographiclib.geodesic import Geodesic
-    except ImportError:
-        raise FuelplanError("route files need geographiclib and pygeomag: pip install fuelplan[route]") from None
-    return Geodesic
+    return require("geographiclib.geodesic", "route", "a route file's geodesics").Geodesic
 
 
 def magnetic_variation(lat: float, lon: float, when: _dt.datetime | None = None,
@@ -226,11 +223,7 @@ def magnetic_variation(lat: float, lon: float, when: _dt.datetime | None = None,
 
 @lru_cache(maxsize=1)
 def _geomag():
-    try:
-        from pygeomag import GeoMag
-    except ImportError:
-        raise FuelplanError("route files need geographiclib and pygeomag: pip install fuelplan[route]") from None
-    return GeoMag()
+    return require("pygeomag", "route", "a route file's magnetic variation").GeoMag()
 
 
 def wmm_model() -> str:

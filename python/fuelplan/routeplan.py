@@ -8,13 +8,14 @@ node_conditions); this module gathers the inputs and presents the results.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from . import _wrapped
 from .errors import FlightInputError, check_status
-from .flight import Plan
+from .flight import Plan, readonly
 from .fuelpolicy import FuelPlan, cruise_burn, fuel_capacity
 from .route import NMI_M, Leg, Route, level_offset, load_route, wmm_model
 
@@ -26,7 +27,7 @@ _api = _wrapped.Fuelplan_Api
 MODE_PHYSICAL = 3
 
 
-@dataclass
+@dataclass(frozen=True)
 class RoutePlan:
     """A planned route: the core's :class:`~fuelplan.Plan` (altitudes are pressure altitudes
     here), the legs, the forecast levels used at each point, the fuel, and notes saying what
@@ -39,9 +40,9 @@ class RoutePlan:
     waypoint_distance: np.ndarray      #: nmi from the departure, per point
     fuel: FuelPlan
     bulletin: object
-    notes: list[str] = field(default_factory=list)
+    notes: tuple[str, ...] = ()
 
-    @property
+    @cached_property
     def navlog(self):
         from .navlog import NavLog
 
@@ -119,8 +120,15 @@ def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) 
                    distance_nodes=p, waypoints=tuple(
                        Waypoint(float(d), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
                        for d, h in zip(wp_dist, headings)))
-    return Plan(shell, alt, vel, dist, W, IOP, IFLAG, ipath, jpath, path[0], path[2], path[1],
-                seg[0], seg[1], path[3], int(evals), int(n2pct), bool(mtow), None)
+    # In the physical mode the core's path altitudes are pressure altitudes (F-51), and it
+    # reports the density only through the burn: density_altitude holds the node altitudes.
+    return Plan(
+        flight=shell, altitude_nodes=alt, velocity_nodes=vel, distance_nodes=dist,
+        W=W, IOP=IOP, IFLAG=IFLAG, altitude_index=ipath, velocity_index=jpath,
+        density_altitude=path[0], pressure_altitude=path[2], tas=path[1],
+        segment_burn=seg[0], segment_time=seg[1], weight=path[3],
+        burn_evaluations=int(evals), two_percent_kept=int(n2pct), mtow_exceeded=bool(mtow),
+        updated=None)
 
 
 def _normal_cruise(plan: Plan):
@@ -214,15 +222,15 @@ def plan_route(route: Route) -> RoutePlan:
         reserve, rule, alternate, arule = reserve_and_alternate(plan, takeoff - trip)
         given = "fuel_on_board"
     ramp = zfw + fob
-    fuel = FuelPlan(taxi=taxi, trip=trip, reserve=reserve, reserve_rule=rule, alternate=alternate,
+    fuel = FuelPlan.checked(taxi=taxi, trip=trip, reserve=reserve, reserve_rule=rule, alternate=alternate,
                     alternate_rule=arule, fuel_on_board=fob, capacity=cap.capacity_lb if cap else None,
                     capacity_source=cap.source if cap else "the aircraft file has no [fuel] table",
                     ramp_weight=ramp, takeoff_weight=ramp - taxi,
                     landing_weight=ramp - taxi - trip, zero_fuel_weight=zfw, mtow=ac["MTOW"], given=given)
-    fuel.check()
     if cap is None:
         notes.append("the aircraft file gives no usable fuel capacity: not checked")
-    return RoutePlan(route, legs, plan, weather, wp_dist, fuel, bulletin, notes)
+    return RoutePlan(route=route, legs=legs, plan=plan, weather=weather, waypoint_distance=readonly(wp_dist),
+                     fuel=fuel, bulletin=bulletin, notes=tuple(notes))
 
 
 def plan_route_file(path) -> RoutePlan:
