@@ -456,3 +456,15 @@ def test_ramp_weight_landing_weight_and_alternate_by_station_id():
 def test_a_fixed_reserve(route):
     rp = plan_route(dataclasses.replace(route, reserve={"fuel": 400.0}))
     assert rp.fuel.reserve == 400.0 and rp.fuel.reserve_rule == "fixed 400.0 lb"
+
+
+def test_physical_mode_is_for_route_files(capsys):
+    assert main(["plan", str(data_path("flights", "appendix_d.toml")), "--mode", "physical"]) == 2
+    assert capsys.readouterr().err.strip().startswith("fuelplan: error: --mode: physical is the mode of route files")
+
+
+def test_a_band_no_node_satisfies_is_infeasible(route):
+    pts = list(route.points)
+    pts[1] = dataclasses.replace(pts[1], min_altitude=28000.0)  # above every altitude node
+    with pytest.raises(fuelplan.InfeasibleFlightError, match="maximum fuel flow"):
+        plan_route(dataclasses.replace(route, points=tuple(pts)))

@@ -87,6 +87,9 @@ def _cmd_plan(args) -> int:
         text = ""
     if is_route_file(text):
         return _plan_route(args)
+    if args.mode == "physical":
+        raise FuelplanError("--mode: physical is the mode of route files ([[route]]); a flight file in the "
+                            "report's waypoint form is planned in 1982 or report mode")
     plot = _plot_file(args)
     file = load_flight_file(args.flight)
     flight = file.flight
