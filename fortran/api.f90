@@ -16,6 +16,9 @@ module fuelplan_api
   use fp_flight, only: NOPT, option_name
   use fp_ridge, only: NRIDGE, fit_ridge
   use fp_planner, only: plan_section_4, plan_section_7, check_move_model
+  use fp_physical, only: physical_density, density_altitude_of, route_weather, mach_number, &
+    calibrated_airspeed, check_profiles, altimeter_pressure_altitude, wind_on_course, &
+    check_temperatures_c, check_altimeter
   implicit none
   private
 
@@ -23,7 +26,7 @@ module fuelplan_api
   public :: i8
   public :: aircraft_size, aircraft_constant_name, aircraft_constant_required, check_aircraft, &
     status_last, status_code_name, flight_option_count, flight_option_name, &
-    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, &
+    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, plan_physical, &
     restricted_move_plan, ridge_constants_fit, move_model_check
   ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
   public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit, path_speeds
@@ -31,6 +34,9 @@ module fuelplan_api
   public :: procedure_columns, procedure_results, procedure_speeds, procedure_climb, procedure_climb_optimize, &
     procedure_climb_optimum, procedure_descent, procedure_descent_optimize, procedure_descent_optimum, &
     procedure_cruise, procedure_cruise_optimum, procedure_cruise_dp
+
+  ! Issue 17 (the physical mode): the block at the end of this file.
+  public :: physical_air, physical_route_weather, airspeeds, field_pressure_altitude
 
 contains
 
@@ -226,6 +232,71 @@ contains
     integer, intent(out) :: n2pct, mtow_exceeded
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
+    call plan_checked(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
+      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
+      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
+  end subroutine plan
+
+  !> `plan` in the physical mode (option mode = 3, issue 17), with each waypoint's altitude
+  !> band for the leg that leaves it, wp_min_alt .. wp_max_alt (pressure altitude ft), and
+  !> the hemispheric rule's remainder of a level cruise altitude modulo 2,000 ft,
+  !> wp_level_offset (negative: no rule). Weather rows are pressure altitude ft, direction deg
+  !> true from, speed kt, temperature deg C; headings are true courses. FIDELITY F-45..F-47.
+  subroutine plan_physical(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
+      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
+      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
+      wp_min_alt, wp_max_alt, wp_level_offset)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), opt(:)
+    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
+    real(dp), intent(inout) :: dist_nodes(:)
+    real(dp), intent(inout) :: w(:, :, :)
+    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
+    integer, intent(inout) :: ipath(:), jpath(:)
+    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
+    integer(i8), intent(out) :: evals
+    integer, intent(out) :: n2pct, mtow_exceeded
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp), intent(in) :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
+    call plan_checked(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
+      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
+      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
+      wp_min_alt, wp_max_alt, wp_level_offset)
+  end subroutine plan_physical
+
+  !> plan's and plan_physical's sizes checked, then fp_planner's plan_section_4.
+  subroutine plan_checked(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
+      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
+      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
+      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
+      wp_min_alt, wp_max_alt, wp_level_offset)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), opt(:)
+    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
+    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
+    real(dp), intent(inout) :: dist_nodes(:)
+    real(dp), intent(inout) :: w(:, :, :)
+    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
+    integer, intent(inout) :: ipath(:), jpath(:)
+    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
+    integer(i8), intent(out) :: evals
+    integer, intent(out) :: n2pct, mtow_exceeded
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp), intent(in), optional :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
     integer :: m, n, p
 
     evals = 0
@@ -256,8 +327,9 @@ contains
     call plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
       wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
       ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
-      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
-  end subroutine plan
+      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
+      wp_min_alt, wp_max_alt, wp_level_offset)
+  end subroutine plan_checked
 
   !> Section 7 (Figure 7-2, 7.3): the restricted-move planner (fp_planner's plan_section_7).
   !> The flight's options are those of `plan` and are checked by the same build_problem (the
@@ -798,4 +870,105 @@ contains
     call cruise_dynamic_program(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
       prof, np, res, status, message)
   end subroutine procedure_cruise_dp
+
+  ! ---- issue 17: the physical mode's air, weather and airspeeds ------------------------------
+
+  !> The physical mode's air (issue 17): density (slug/ft^3) and density altitude (ft) at
+  !> pressure altitudes hp (ft) and temperatures temp_c (deg C). FIDELITY F-45.
+  subroutine physical_air(hp, temp_c, rho, density_altitude, status, message)
+    real(dp), intent(in) :: hp(:), temp_c(:)
+    real(dp), intent(inout) :: rho(:), density_altitude(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    call same_size(size(hp), size(rho), status, message)
+    if (status == FP_OK) call same_size(size(temp_c), size(rho), status, message)
+    if (status == FP_OK) call same_size(size(density_altitude), size(rho), status, message)
+    if (status /= FP_OK) return
+    call check_temperatures_c(temp_c, status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(rho)
+      rho(i) = physical_density(hp(i), temp_c(i))
+      density_altitude(i) = density_altitude_of(rho(i))
+    end do
+  end subroutine physical_air
+
+  !> The physical mode's weather (issue 17) at route distances d (nmi) and pressure
+  !> altitudes hp (ft) on true courses course (deg): temperature (deg C), density
+  !> (slug/ft^3), headwind and crosswind (kt; crosswind from the right positive), from the
+  !> waypoints' forecast levels (packed as plan's weather rows: pressure altitude ft,
+  !> direction deg true from, speed kt, temperature deg C). FIDELITY F-46.
+  subroutine physical_route_weather(wp_dist, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, d, hp, course, &
+      temp_c, rho, headwind, crosswind, status, message)
+    real(dp), intent(in) :: wp_dist(:), wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    integer, intent(in) :: wx_count(:)
+    real(dp), intent(in) :: d(:), hp(:), course(:)
+    real(dp), intent(inout) :: temp_c(:), rho(:), headwind(:), crosswind(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    real(dp) :: wn, we
+    complex(dp) :: hw
+    status = FP_OK
+    message = ''
+    if (size(wx_count) /= size(wp_dist) .or. size(wp_dist) < 2 .or. sum(wx_count) /= size(wx_alt) &
+        .or. size(wx_dir) /= size(wx_alt) .or. size(wx_speed) /= size(wx_alt) .or. size(wx_temp) /= size(wx_alt)) then
+      call set_error(status, message, FP_ERR_SIZE, 'weather: arrays of different sizes'); return
+    end if
+    call same_size(size(d), size(hp), status, message)
+    if (status == FP_OK) call same_size(size(d), size(course), status, message)
+    if (status == FP_OK) call same_size(size(d), size(temp_c), status, message)
+    if (status == FP_OK) call same_size(size(d), size(rho), status, message)
+    if (status == FP_OK) call same_size(size(d), size(headwind), status, message)
+    if (status == FP_OK) call same_size(size(d), size(crosswind), status, message)
+    if (status /= FP_OK) return
+    call check_profiles(wx_count, wx_alt, wx_temp, status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(d)
+      call route_weather(wp_dist, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, d(i), hp(i), wn, we, temp_c(i))
+      rho(i) = physical_density(hp(i), temp_c(i))
+      hw = wind_on_course(wn, we, course(i))
+      headwind(i) = hw%re
+      crosswind(i) = hw%im
+    end do
+  end subroutine physical_route_weather
+
+  !> Calibrated airspeed (kt) and Mach number of true airspeeds tas (kt) at pressure
+  !> altitudes hp (ft) and temperatures temp_c (deg C), subsonic compressible flow.
+  subroutine airspeeds(hp, temp_c, tas, cas, mach, status, message)
+    real(dp), intent(in) :: hp(:), temp_c(:), tas(:)
+    real(dp), intent(inout) :: cas(:), mach(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    call same_size(size(hp), size(cas), status, message)
+    if (status == FP_OK) call same_size(size(temp_c), size(cas), status, message)
+    if (status == FP_OK) call same_size(size(tas), size(cas), status, message)
+    if (status == FP_OK) call same_size(size(mach), size(cas), status, message)
+    if (status /= FP_OK) return
+    call check_temperatures_c(temp_c, status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(cas)
+      mach(i) = mach_number(tas(i), temp_c(i))
+      cas(i) = calibrated_airspeed(tas(i), hp(i), temp_c(i))
+    end do
+  end subroutine airspeeds
+
+  !> Pressure altitudes (ft) of fields at elevations elev (ft MSL) with altimeter settings
+  !> setting (inHg, 25 to 33). FIDELITY F-53.
+  subroutine field_pressure_altitude(elev, setting, hp, status, message)
+    real(dp), intent(in) :: elev(:), setting(:)
+    real(dp), intent(inout) :: hp(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    call same_size(size(elev), size(hp), status, message)
+    if (status == FP_OK) call same_size(size(setting), size(hp), status, message)
+    if (status /= FP_OK) return
+    call check_altimeter(setting, status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(hp)
+      hp(i) = altimeter_pressure_altitude(elev(i), setting(i))
+    end do
+  end subroutine field_pressure_altitude
 end module fuelplan_api

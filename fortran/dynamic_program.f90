@@ -11,7 +11,8 @@ module fp_dynamic_program
   use fp_aircraft, only: PHASE_CLIMB, PHASE_CRUISE, IX_SW, ENGINE_TURBOPROP, ENGINE_POLAR_JET
   use fp_fuel_burn, only: max_fuel_flow, idle_fuel_flow, burn_from_thrust, polar_jet_thrust
   use fp_problem, only: problem, i8, NCUT, CUT_UNREACHABLE, CUT_DESCENT, CUT_DECELERATION, &
-    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, CUT_MAX_THRUST, CUT_ENVELOPE, climb_allowed, evaluate_move
+    CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, CUT_MAX_THRUST, CUT_ENVELOPE, climb_allowed, evaluate_move, &
+    move_forbidden
   implicit none
   private
 
@@ -150,6 +151,9 @@ contains
           pb%ac)
         ! The polar jet: no fuel-flow limit, its thrust limit instead (lane's over, F-76).
         if (polar) ffmax(m, i) = huge(1.0_dp)
+        ! The physical mode's bands and hemispheric rule (FIDELITY F-47) forbid a move as 2a(1)
+        ! does, as evaluate_move counts them.
+        if (move_forbidden(pb, k, h1, pb%h(m, k))) ffmax(m, i) = -huge(1.0_dp)
         rhobar(m, i) = 0.5_dp * (pb%rho(i, k - 1) + pb%rho(m, k))
         tbar(m, i) = 0.5_dp * (pb%temp(i, k - 1) + pb%temp(m, k))
       end do

@@ -9,7 +9,8 @@ module fp_flight
   use fp_weather, only: NCOEF, fit_waypoints, coefficients_at
   use fp_matrix, only: spread_nodes, insert_distance_nodes, strictly_increasing
   use fp_dynamic_program, only: IOP_BASE
-  use fp_problem, only: problem, MODE_1982, MODE_REPORT, prepare_nodes, apply_mode, set_aircraft
+  use fp_problem, only: problem, MODE_1982, MODE_REPORT, MODE_PHYSICAL, prepare_nodes, apply_mode, set_aircraft
+  use fp_physical, only: check_profiles
   implicit none
   private
 
@@ -22,7 +23,7 @@ module fp_flight
   !> Python asks the core for them (option_name), as it does for the aircraft constants. A
   !> later input (a cost index, a fixed arrival time, ...) is a new index here, appended
   !> before NOPT, and a new name in option_name: the facade's signature does not change.
-  integer, parameter, public :: OPT_MODE = 1                !< 1 the 1982 program, 2 the report
+  integer, parameter, public :: OPT_MODE = 1                !< 1 the 1982 program, 2 the report, 3 physical
   integer, parameter, public :: OPT_CEILING = 2             !< service ceiling, ft
   integer, parameter, public :: OPT_DEP_ALT = 3             !< departure density altitude, ft
   integer, parameter, public :: OPT_DEP_VEL = 4             !< departure TAS, kt
@@ -68,7 +69,8 @@ contains
   !> Check the flight and build the problem. alt_nodes and vel_nodes are filled by Section
   !> 4.2's spread when alt_given / vel_given is 0; dist_nodes always by 4.2's insertion.
   subroutine build_problem(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, &
-      wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message)
+      wp_variation, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message, &
+      wp_min_alt, wp_max_alt, wp_level_offset)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC)
     real(dp), intent(in) :: opt(NOPT)
@@ -80,6 +82,9 @@ contains
     type(problem), intent(out) :: pb
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
+    !> The physical mode (issue 17): each waypoint's band for the leg that leaves it (ft) and
+    !> the hemispheric rule's remainder modulo 2,000 ft (negative: none). Not used otherwise.
+    real(dp), intent(in), optional :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
     integer :: m, n, p, nwp, nwx, k, mode, alt_given, vel_given
     real(dp) :: ceiling, dep_alt, dep_vel, arr_alt, arr_vel, landing_weight, climb_gradient, two_percent
     real(dp), allocatable :: wpcoef(:, :)
@@ -112,8 +117,8 @@ contains
       end if
     end do
 
-    if (mode /= MODE_1982 .and. mode /= MODE_REPORT) then
-      call set_error(status, message, FP_ERR_VALUE, 'mode: must be "1982" or "report"'); return
+    if (mode /= MODE_1982 .and. mode /= MODE_REPORT .and. mode /= MODE_PHYSICAL) then
+      call set_error(status, message, FP_ERR_VALUE, 'mode: must be "1982", "report" or "physical"'); return
     end if
     if (m < 2 .or. m > MAX_ALTITUDE_NODES) then
       write (message, '(a,i0,a,i0)') 'nodes.altitude: ', m, ' altitude nodes; must be 2 to ', MAX_ALTITUDE_NODES
@@ -271,6 +276,31 @@ contains
     pb%h(1, p) = arr_alt
     pb%v(1, p) = arr_vel
 
+    if (mode == MODE_PHYSICAL) then
+      call check_profiles(wx_count, wx_alt, wx_temp, status, message)
+      if (status /= FP_OK) return
+      allocate (pb%seg_lo(p), pb%seg_hi(p), pb%seg_offset(p))
+      pb%wp_dist = wp_dist
+      pb%wx_count = wx_count
+      pb%wx_alt = wx_alt
+      pb%wx_dir = wx_dir
+      pb%wx_speed = wx_speed
+      pb%wx_temp = wx_temp
+      pb%seg_lo = -huge(1.0_dp)
+      pb%seg_hi = huge(1.0_dp)
+      pb%seg_offset = -1.0_dp
+      if (present(wp_min_alt) .and. present(wp_max_alt) .and. present(wp_level_offset)) then
+        if (size(wp_min_alt) /= nwp .or. size(wp_max_alt) /= nwp .or. size(wp_level_offset) /= nwp) then
+          call set_error(status, message, FP_ERR_SIZE, 'waypoints: limit arrays of different sizes'); return
+        end if
+        ! The stage ending at node k flies the leg of the waypoint at or before node k-1.
+        do k = 2, p
+          pb%seg_lo(k) = wp_min_alt(wp_before(k - 1))
+          pb%seg_hi(k) = wp_max_alt(wp_before(k - 1))
+          pb%seg_offset(k) = wp_level_offset(wp_before(k - 1))
+        end do
+      end if
+    end if
     call apply_mode(pb, wp_heading, wp_before)
     call prepare_nodes(pb, status, message)
 

@@ -10,73 +10,103 @@
 module fp_physical
   use fp_kinds, only: dp, DEG
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_WEATHER, FP_ERR_VALUE, set_error, real_text
+  ! The one ISA of the core (ICAO Doc 7488: 101,325 Pa, 288.15 K, 6.5 K/km to 11 km, R =
+  ! 287.05287 J/(kg K), g0 = 9.80665 m/s^2), its speed of sound and the pitot CAS formula.
+  use fp_jet_model, only: isa, speed_of_sound, cas_from_tas, M_PER_FT, KG_PER_LB, G0, MPS_PER_KT, &
+    R_AIR, T_SL_ISA, P_SL_ISA, LAPSE, H_TROP, T_TROP
   implicit none
   private
 
-  !> ISA (ICAO Doc 7488, ISO 2533): sea-level pressure Pa, temperature K, lapse K/m below
-  !> the tropopause at 11,000 m, gas constant of dry air J/(kg K), g0 m/s^2, gamma.
-  real(dp), parameter, public :: ISA_P0 = 101325.0_dp
-  real(dp), parameter, public :: ISA_T0 = 288.15_dp
-  real(dp), parameter, public :: ISA_LAPSE = 0.0065_dp
-  real(dp), parameter, public :: ISA_H_TROP = 11000.0_dp
-  real(dp), parameter, public :: ISA_R = 287.05287_dp
-  real(dp), parameter, public :: ISA_G0 = 9.80665_dp
-  real(dp), parameter, public :: GAMMA_AIR = 1.4_dp
   real(dp), parameter, public :: KELVIN = 273.15_dp
-  real(dp), parameter :: M_PER_FT = 0.3048_dp
-  !> kg/m^3 in slug/ft^3: 1 slug = 14.59390294 kg, 1 ft^3 = 0.3048^3 m^3.
-  real(dp), parameter, public :: SLUG_FT3_PER_KG_M3 = 0.3048_dp**3 / 14.59390294_dp
-  real(dp), parameter :: MPS_PER_KT = 1852.0_dp / 3600.0_dp
+  !> kg/m^3 in slug/ft^3: 1 slug = 1 lbf s^2/ft = KG_PER_LB G0 / M_PER_FT kg.
+  real(dp), parameter, public :: SLUG_FT3_PER_KG_M3 = M_PER_FT**3 / (KG_PER_LB * G0 / M_PER_FT)
 
   public :: isa_temperature_k, isa_pressure, physical_density, density_altitude_of, &
     level_weather, route_weather, mach_number, calibrated_airspeed, check_profiles, &
-    altimeter_pressure_altitude
+    altimeter_pressure_altitude, wind_on_course, check_temperatures_c, check_altimeter
 
 contains
 
-  !> ISA temperature (K) at pressure altitude hp (ft): the lapse to 11,000 m, then 216.65 K.
+  !> ISA temperature (K) at pressure altitude hp (ft).
   pure real(dp) function isa_temperature_k(hp)
     real(dp), intent(in) :: hp
-    isa_temperature_k = ISA_T0 - ISA_LAPSE * min(hp * M_PER_FT, ISA_H_TROP)
+    real(dp) :: p, rho
+    call isa(hp * M_PER_FT, isa_temperature_k, p, rho)
   end function isa_temperature_k
 
-  !> ISA pressure (Pa) at pressure altitude hp (ft), which defines the pressure altitude:
-  !> P0 (T/T0)^(g0/(R L)) below the tropopause, exponential above it.
+  !> ISA pressure (Pa) at pressure altitude hp (ft), which defines the pressure altitude.
   pure real(dp) function isa_pressure(hp)
     real(dp), intent(in) :: hp
-    real(dp) :: z, t11
-    z = hp * M_PER_FT
-    if (z <= ISA_H_TROP) then
-      isa_pressure = ISA_P0 * (isa_temperature_k(hp) / ISA_T0)**(ISA_G0 / (ISA_R * ISA_LAPSE))
-    else
-      t11 = ISA_T0 - ISA_LAPSE * ISA_H_TROP
-      isa_pressure = ISA_P0 * (t11 / ISA_T0)**(ISA_G0 / (ISA_R * ISA_LAPSE)) &
-        * exp(-ISA_G0 * (z - ISA_H_TROP) / (ISA_R * t11))
-    end if
+    real(dp) :: t, rho
+    call isa(hp * M_PER_FT, t, isa_pressure, rho)
   end function isa_pressure
 
   !> Density (slug/ft^3) of air at pressure altitude hp (ft) and temperature temp_c (deg C):
   !> the ISA pressure there over R T (ideal gas). FIDELITY F-45.
   pure real(dp) function physical_density(hp, temp_c)
     real(dp), intent(in) :: hp, temp_c
-    physical_density = isa_pressure(hp) / (ISA_R * (temp_c + KELVIN)) * SLUG_FT3_PER_KG_M3
+    physical_density = isa_pressure(hp) / (R_AIR * (temp_c + KELVIN)) * SLUG_FT3_PER_KG_M3
   end function physical_density
 
   !> The density altitude (ft) of density rho (slug/ft^3): the ISA altitude of that density.
   pure real(dp) function density_altitude_of(rho)
     real(dp), intent(in) :: rho
-    real(dp) :: r, rho0, rho11, t11, n
+    real(dp) :: r, rho0, rho11, n
     r = rho / SLUG_FT3_PER_KG_M3
-    rho0 = ISA_P0 / (ISA_R * ISA_T0)
-    n = ISA_G0 / (ISA_R * ISA_LAPSE) - 1.0_dp
-    t11 = ISA_T0 - ISA_LAPSE * ISA_H_TROP
-    rho11 = rho0 * (t11 / ISA_T0)**n
+    rho0 = P_SL_ISA / (R_AIR * T_SL_ISA)
+    n = G0 / (R_AIR * LAPSE) - 1.0_dp
+    rho11 = rho0 * (T_TROP / T_SL_ISA)**n
     if (r >= rho11) then
-      density_altitude_of = (ISA_T0 - ISA_T0 * (r / rho0)**(1.0_dp / n)) / ISA_LAPSE / M_PER_FT
+      density_altitude_of = (T_SL_ISA - T_SL_ISA * (r / rho0)**(1.0_dp / n)) / LAPSE / M_PER_FT
     else
-      density_altitude_of = (ISA_H_TROP - log(r / rho11) * ISA_R * t11 / ISA_G0) / M_PER_FT
+      density_altitude_of = (H_TROP - log(r / rho11) * R_AIR * T_TROP / G0) / M_PER_FT
     end if
   end function density_altitude_of
+
+  !> The wind (from-direction components WN, WE, kt) on a course (deg) as headwind + i
+  !> crosswind (from the right positive): Section 3.3's C7 and the crosswind of F-12.
+  pure complex(dp) function wind_on_course(wn, we, course_deg)
+    real(dp), intent(in) :: wn, we, course_deg
+    real(dp) :: c, s
+    c = cos(course_deg * DEG)
+    s = sin(course_deg * DEG)
+    wind_on_course = cmplx(wn * c + we * s, -wn * s + we * c, dp)
+  end function wind_on_course
+
+  !> Temperatures (deg C) must be above absolute zero.
+  pure subroutine check_temperatures_c(temp_c, status, message)
+    real(dp), intent(in) :: temp_c(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (.not. all(temp_c > -KELVIN)) call set_error(status, message, FP_ERR_VALUE, &
+      'temperature: not above absolute zero (-273.15 C)')
+  end subroutine check_temperatures_c
+
+  !> Altimeter settings (inHg) must be 25 to 33 inHg.
+  pure subroutine check_altimeter(setting, status, message)
+    real(dp), intent(in) :: setting(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (.not. all(setting >= 25.0_dp .and. setting <= 33.0_dp)) call set_error(status, message, FP_ERR_VALUE, &
+      'altimeter: the setting must be 25 to 33 inHg')
+  end subroutine check_altimeter
+
+  !> The Mach number of true airspeed tas (kt) at temperature temp_c (deg C).
+  pure real(dp) function mach_number(tas, temp_c)
+    real(dp), intent(in) :: tas, temp_c
+    mach_number = tas * MPS_PER_KT / speed_of_sound(temp_c + KELVIN)
+  end function mach_number
+
+  !> Calibrated airspeed (kt) of true airspeed tas (kt) at pressure altitude hp (ft) and
+  !> temperature temp_c (deg C): fp_jet_model's subsonic pitot formula at the ISA pressure.
+  pure real(dp) function calibrated_airspeed(tas, hp, temp_c)
+    real(dp), intent(in) :: tas, hp, temp_c
+    calibrated_airspeed = cas_from_tas(tas * MPS_PER_KT, isa_pressure(hp), temp_c + KELVIN) / MPS_PER_KT
+  end function calibrated_airspeed
 
   !> The pressure altitude (ft) of a field at elevation elev (ft MSL) whose altimeter setting
   !> is setting (inHg): the elevation plus the ISA pressure altitude of the setting's pressure,
@@ -86,27 +116,9 @@ contains
     real(dp), intent(in) :: elev, setting
     real(dp) :: p
     p = setting * 3386.389_dp  ! Pa per inHg
-    altimeter_pressure_altitude = elev + ISA_T0 / ISA_LAPSE * (1.0_dp - (p / ISA_P0)**(ISA_R * ISA_LAPSE / ISA_G0)) &
+    altimeter_pressure_altitude = elev + T_SL_ISA / LAPSE * (1.0_dp - (p / P_SL_ISA)**(R_AIR * LAPSE / G0)) &
       / M_PER_FT
   end function altimeter_pressure_altitude
-
-  !> The speed of sound's Mach number of true airspeed tas (kt) at temperature temp_c (deg C).
-  pure real(dp) function mach_number(tas, temp_c)
-    real(dp), intent(in) :: tas, temp_c
-    mach_number = tas * MPS_PER_KT / sqrt(GAMMA_AIR * ISA_R * (temp_c + KELVIN))
-  end function mach_number
-
-  !> Calibrated airspeed (kt) of true airspeed tas (kt) at pressure altitude hp (ft) and
-  !> temperature temp_c (deg C), subsonic compressible flow: the impact pressure
-  !> qc = P ((1 + 0.2 M^2)^3.5 - 1), then CAS = a0 sqrt(5 ((qc/P0 + 1)^(2/7) - 1)).
-  pure real(dp) function calibrated_airspeed(tas, hp, temp_c)
-    real(dp), intent(in) :: tas, hp, temp_c
-    real(dp) :: m, qc, a0
-    m = mach_number(tas, temp_c)
-    qc = isa_pressure(hp) * ((1.0_dp + 0.2_dp * m**2)**3.5_dp - 1.0_dp)
-    a0 = sqrt(GAMMA_AIR * ISA_R * ISA_T0)
-    calibrated_airspeed = a0 * sqrt(5.0_dp * ((qc / ISA_P0 + 1.0_dp)**(2.0_dp / 7.0_dp) - 1.0_dp)) / MPS_PER_KT
-  end function calibrated_airspeed
 
   !> Wind (WN, WE, kt, from-direction components) and temperature (deg C) at pressure
   !> altitude hp (ft) from one point's forecast levels alt (strictly increasing), dir (deg

@@ -32,7 +32,8 @@ contains
   subroutine plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
       wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
       ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
-      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
+      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
+      wp_min_alt, wp_max_alt, wp_level_offset)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(NOPT)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
@@ -50,6 +51,8 @@ contains
     integer, intent(out) :: n2pct, mtow_exceeded
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
+    !> The physical mode's leg bands and hemispheric rule (fp_flight's build_problem).
+    real(dp), intent(in), optional :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
     type(problem) :: pb
     integer :: k, p
     real(dp) :: wset(size(dist_nodes))
@@ -62,7 +65,7 @@ contains
     call check_constants(engine, ac, status, message)
     if (status /= FP_OK) return
     call build_problem(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message)
+      wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message, wp_min_alt, wp_max_alt, wp_level_offset)
     if (status /= FP_OK) return
 
     allocate (cuts(NCUT, p))

@@ -11,10 +11,12 @@
 !>
 !> Plug-ins (docs/architecture.md): a new engine form goes into fp_fuel_burn's
 !> burn_from_thrust (the one place the form is chosen); a new objective term into
-!> move_objective; a new node-physics mode (e.g. density from pressure altitude and
-!> temperature, the true-course wind triangle) into apply_mode and node_conditions.
+!> move_objective; a new node-physics mode into apply_mode and node_conditions, as the
+!> physical mode (issue 17) is: density from pressure altitude and temperature, winds
+!> piecewise linear between forecast levels, the true-course wind triangle; with its leg bands
+!> and hemispheric rule as forbidden moves (move_forbidden).
 module fp_problem
-  use fp_kinds, only: dp, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE, &
+  use fp_kinds, only: dp, DEG, FT_PER_NMI, FPS_PER_KT, G_FTS2, B_FORBIDDEN, W_UNREACHABLE, &
     KE_FPS_PER_KT_1982, KE_G_1982, ABSOLUTE_ZERO_F
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_WEATHER, real_text
   use fp_aircraft, only: NAC, PHASE_CLIMB, PHASE_CRUISE, ENGINE_POLAR_JET, IX_WUNREACH, IX_VMO, IX_MMO, IX_HMAX
@@ -22,12 +24,14 @@ module fp_problem
   use fp_fuel_burn, only: segment_burn, max_fuel_flow, idle_fuel_flow, polar_jet_thrust
   use fp_jet_model, only: node_in_envelope
   use fp_weather, only: headwind, crosswind, temperature_at
+  use fp_physical, only: route_weather, physical_density, wind_on_course
   implicit none
   private
 
   integer, parameter, public :: i8 = selected_int_kind(18)
   integer, parameter, public :: MODE_1982 = 1    !< what the 1982 program evidently did
   integer, parameter, public :: MODE_REPORT = 2  !< what the report's text says
+  integer, parameter, public :: MODE_PHYSICAL = 3  !< real weather on pressure altitudes (issue 17)
 
   !> Why a move was forbidden (step 2a), counted per stage for the infeasibility message.
   integer, parameter, public :: CUT_UNREACHABLE = 1   !< 2a(5): W(m,n,k) > 90,000
@@ -70,12 +74,20 @@ module fp_problem
     !> env(i,j,k): node (i,j,k) within VMO, MMO and HMAX (all true without an envelope, F-74)
     logical, allocatable :: env(:, :, :)
     logical :: has_envelope = .false.
+    !> The physical mode (issue 17): the waypoints' distances and forecast levels (pressure
+    !> altitude ft, direction deg true from, speed kt, temperature deg C; wx_count(w) rows a
+    !> waypoint), and for the stage ending at node k the leg's altitude band seg_lo(k) ..
+    !> seg_hi(k) (ft) and the hemispheric rule's remainder seg_offset(k) of a level cruise
+    !> altitude modulo 2,000 ft (negative: no rule).
+    real(dp), allocatable :: wp_dist(:), wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
+    integer, allocatable :: wx_count(:)
+    real(dp), allocatable :: seg_lo(:), seg_hi(:), seg_offset(:)
   end type problem
 
   public :: apply_mode, node_conditions, ground_speed, prepare_nodes, check_air, move_burn, &
     move_objective, over_max_flow, climb_allowed, descent_forbidden, deceleration_forbidden, &
     successor_unreachable, evaluate_move, set_aircraft, over_max_thrust, outside_envelope, &
-    segment_temperature
+    segment_temperature, move_forbidden, node_temperature
 
 contains
 
@@ -142,12 +154,62 @@ contains
     real(dp), intent(in) :: h
     real(dp), intent(out) :: temp, hp, rho
     complex(dp), intent(out) :: hw_out, hw_in
+    real(dp) :: wn, we, tc
+    if (pb%mode == MODE_PHYSICAL) then
+      ! FIDELITY F-45, F-46: h is the pressure altitude; the forecast's wind and temperature
+      ! there, density by the ideal gas law at the ISA pressure, the wind on the true course.
+      ! FIDELITY F-51: the fuel model's altitude is h, the pressure altitude.
+      call route_weather(pb%wp_dist, pb%wx_count, pb%wx_alt, pb%wx_dir, pb%wx_speed, pb%wx_temp, &
+        pb%d(k), h, wn, we, tc)
+      temp = tc * 1.8_dp + 32.0_dp  ! the problem's temperatures are deg F, as Section 3.3's
+      hp = h
+      rho = physical_density(h, tc)
+      hw_out = wind_on_course(wn, we, pb%course_out(k))
+      hw_in = wind_on_course(wn, we, pb%course_in(k))
+      return
+    end if
     temp = temperature_at(pb%coef(:, k), h)
     hp = pressure_altitude_step5(temp)
     rho = density_a14(temp, hp)
     hw_out = cmplx(headwind(pb%coef(:, k), pb%course_out(k), h), crosswind(pb%coef(:, k), pb%course_out(k), h), dp)
     hw_in = cmplx(headwind(pb%coef(:, k), pb%course_in(k), h), crosswind(pb%coef(:, k), pb%course_in(k), h), dp)
   end subroutine node_conditions
+
+  !> The temperature (deg F) at node k and altitude h: Section 3.3's fitted line, or the
+  !> physical mode's forecast (F-46).
+  pure real(dp) function node_temperature(pb, k, h)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h
+    real(dp) :: wn, we, tc
+    if (pb%mode == MODE_PHYSICAL) then
+      call route_weather(pb%wp_dist, pb%wx_count, pb%wx_alt, pb%wx_dir, pb%wx_speed, pb%wx_temp, &
+        pb%d(k), h, wn, we, tc)
+      node_temperature = tc * 1.8_dp + 32.0_dp
+    else
+      node_temperature = temperature_at(pb%coef(:, k), h)
+    end if
+  end function node_temperature
+
+  !> The physical mode's forbidden moves (issue 17) for the stage from node k-1 to k at
+  !> altitudes h1 -> h2 (ft): a node outside its leg's band seg_lo(k)..seg_hi(k) (the
+  !> departure and arrival excepted), and a level move at or above 3,000 ft that breaks the
+  !> hemispheric rule (segments from the departure or into the arrival excepted).
+  !> FIDELITY F-47. Always false in the 1982 and report modes.
+  pure logical function move_forbidden(pb, k, h1, h2)
+    type(problem), intent(in) :: pb
+    integer, intent(in) :: k
+    real(dp), intent(in) :: h1, h2
+    real(dp) :: r
+    move_forbidden = .false.
+    if (pb%mode /= MODE_PHYSICAL) return
+    if (k - 1 > 1 .and. (h1 < pb%seg_lo(k) .or. h1 > pb%seg_hi(k))) move_forbidden = .true.
+    if (k < pb%p .and. (h2 < pb%seg_lo(k) .or. h2 > pb%seg_hi(k))) move_forbidden = .true.
+    if (pb%seg_offset(k) >= 0.0_dp .and. h1 == h2 .and. h1 >= 3000.0_dp .and. k - 1 > 1 .and. k < pb%p) then
+      r = modulo(h1 - pb%seg_offset(k), 2000.0_dp)
+      if (min(r, 2000.0_dp - r) > 1.0e-6_dp) move_forbidden = .true.
+    end if
+  end function move_forbidden
 
   !> The ground speed (kt) at mean true airspeed vbar (kt) in the mean wind wbar (headwind +
   !> i crosswind): A-13's wind triangle, sqrt(vbar^2 - crosswind^2) - headwind, in report
@@ -249,7 +311,7 @@ contains
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
     real(dp), intent(in) :: h1, h2
-    segment_temperature = 0.5_dp * (temperature_at(pb%coef(:, k - 1), h1) + temperature_at(pb%coef(:, k), h2))
+    segment_temperature = 0.5_dp * (node_temperature(pb, k - 1, h1) + node_temperature(pb, k, h2))
   end function segment_temperature
 
   !> Step 2a(1) for the polar jet (FIDELITY F-76): the move's thrust F_n above the maximum
@@ -274,7 +336,7 @@ contains
     real(dp), intent(in) :: h, v, rho
     outside_envelope = .false.
     if (.not. pb%has_envelope) return
-    outside_envelope = .not. node_in_envelope(pb%ac, v, rho, temperature_at(pb%coef(:, k), h))
+    outside_envelope = .not. node_in_envelope(pb%ac, v, rho, node_temperature(pb, k, h))
   end function outside_envelope
 
 
@@ -369,12 +431,13 @@ contains
       else
         evaluated = .true.
         cut = 0
+        ! The physical mode's bands and hemispheric rule (F-47) cut a move where 2a(1) does.
         if (pb%engine == ENGINE_POLAR_JET) then
-          if (over_max_thrust(pb, k, h1, v1, rho1, h2, v2, rho2, w_next, t)) then
+          if (over_max_thrust(pb, k, h1, v1, rho1, h2, v2, rho2, w_next, t) .or. move_forbidden(pb, k, h1, h2)) then
             cut = CUT_MAX_THRUST
             b = pb%b_forbidden
           end if
-        else if (over_max_flow(pb, h1, h2, b, t)) then
+        else if (over_max_flow(pb, h1, h2, b, t) .or. move_forbidden(pb, k, h1, h2)) then
           cut = CUT_MAX_FLOW
           b = pb%b_forbidden
         end if

@@ -72,7 +72,7 @@ def _weather_rows(route: Route, bulletin, notes: list[str]):
 
 
 def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) -> Plan:
-    from .flight import Flight, Waypoint, Weather
+    from .flight import Flight, Waypoint, Weather, _options
 
     alt = np.array(route.altitude_nodes, dtype=np.float64)
     vel_given = not isinstance(route.velocity_nodes, int)
@@ -101,25 +101,26 @@ def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) 
     off = np.array([level_offset(mc, route.hemispheric) if route.hemispheric else -1.0 for mc in legs_mc], dtype=f64)
     ceiling = route.service_ceiling if route.service_ceiling is not None else float(alt[-1])
     dep, arr = route.departure, route.arrival
-    evals, n2pct, mtow, status, message = _api.plan_physical(
-        route.aircraft.engine_code, route.aircraft.ac, MODE_PHYSICAL, ceiling,
-        dep.pressure_altitude, dep.velocity, arr.pressure_altitude, arr.velocity, landing_weight,
-        1, alt, int(vel_given), vel, np.asarray(wp_dist, dtype=f64), np.asarray(headings, dtype=f64),
-        np.zeros(len(wp_dist)), np.array([len(levels) for levels in weather], dtype=np.int32),
-        np.array([lv.altitude_ft for lv in wx], dtype=f64), np.array([lv.direction_deg for lv in wx], dtype=f64),
-        np.array([lv.speed_kt for lv in wx], dtype=f64), np.array([lv.temperature_c for lv in wx], dtype=f64),
-        route.climb_gradient, route.two_percent, nan.copy(), nan.copy(), nan.copy(),
-        dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
-        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3], lo, hi, off)
-    check_status(status, message)
-    # A Flight to carry the aircraft and title on the Plan (the core was given the route).
+    # A Flight carries the aircraft, the scalars and the title (the core is given the route).
     shell = Flight(title=route.title[:25], aircraft=route.aircraft, mode="report", service_ceiling=ceiling,
                    departure_altitude=dep.pressure_altitude, departure_velocity=dep.velocity,
                    arrival_altitude=arr.pressure_altitude, arrival_velocity=arr.velocity,
-                   landing_weight=landing_weight, altitude_nodes=tuple(alt), velocity_nodes=tuple(vel),
-                   distance_nodes=p, waypoints=tuple(
-                       Waypoint(float(d), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
-                       for d, h in zip(wp_dist, headings)))
+                   landing_weight=landing_weight, altitude_nodes=tuple(alt),
+                   velocity_nodes=route.velocity_nodes, distance_nodes=p,
+                   climb_gradient=route.climb_gradient, two_percent=route.two_percent,
+                   waypoints=tuple(Waypoint(float(d), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
+                                   for d, h in zip(wp_dist, headings)))
+    evals, n2pct, mtow, status, message = _api.plan_physical(
+        route.aircraft.engine_code, route.aircraft.ac,
+        _options(shell, mode=MODE_PHYSICAL, altitude_given=1, velocity_given=int(vel_given)), alt, vel,
+        np.asarray(wp_dist, dtype=f64), np.asarray(headings, dtype=f64),
+        np.zeros(len(wp_dist)), np.array([len(levels) for levels in weather], dtype=np.int32),
+        np.array([lv.altitude_ft for lv in wx], dtype=f64), np.array([lv.direction_deg for lv in wx], dtype=f64),
+        np.array([lv.speed_kt for lv in wx], dtype=f64), np.array([lv.temperature_c for lv in wx], dtype=f64),
+        nan.copy(), nan.copy(), nan.copy(),
+        dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
+        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3], lo, hi, off)
+    check_status(status, message)
     # In the physical mode the core's path altitudes are pressure altitudes (F-51), and it
     # reports the density only through the burn: density_altitude holds the node altitudes.
     return Plan(
