@@ -17,7 +17,7 @@ SAMPLE = load_flight(FIXTURES / "flights" / "appendix_d.toml")
 
 # A bad value for each option, and the start of the core's message naming that option.
 BAD = {
-    "mode": (3, "mode:"),
+    "mode": (4, "mode:"),  # 1982, report, physical (3, issue 17) are the modes
     "service_ceiling": (-1.0, "service_ceiling: must be positive"),
     "departure.altitude": (math.nan, "departure.altitude: not a finite number"),
     "departure.velocity": (math.nan, "departure.velocity: not a finite number"),
