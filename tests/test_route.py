@@ -468,3 +468,23 @@ def test_a_band_no_node_satisfies_is_infeasible(route):
     pts[1] = dataclasses.replace(pts[1], min_altitude=28000.0)  # above every altitude node
     with pytest.raises(fuelplan.InfeasibleFlightError, match="maximum fuel flow"):
         plan_route(dataclasses.replace(route, points=tuple(pts)))
+
+
+def test_inner_loop_gives_the_move_models_burn_in_physical_mode(planned):
+    """issue 16's move-model check on the physical node physics (its fast loop against the one
+    move model, every move): the same moves flyable, the same times, the same burns."""
+    import numpy as np
+
+    from fuelplan.routeplan import _core_inputs
+
+    rp = planned
+    x = _core_inputs(rp.route, rp.waypoint_distance, [leg.true_course for leg in rp.legs] + [rp.legs[-1].true_course],
+                     rp.weather, rp.fuel.landing_weight)
+    out = API.move_model_check(
+        rp.route.aircraft.engine_code, rp.route.aircraft.ac, x["opt"], x["alt"], x["vel"], x["wp_dist"],
+        x["wp_heading"], x["wp_variation"], x["wx_count"], x["wx_alt"], x["wx_dir"], x["wx_speed"],
+        x["wx_temp"], np.zeros(int(rp.route.distance_nodes)))
+    compared, mismatched, burn_abs, burn_rel, time_abs, status, message = out
+    assert status == 0, message
+    assert compared > 1000 and mismatched == 0 and time_abs == 0.0
+    assert burn_rel <= 64 * np.finfo(np.float64).eps

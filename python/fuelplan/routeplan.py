@@ -71,18 +71,56 @@ def _weather_rows(route: Route, bulletin, notes: list[str]):
     return tuple(rows)
 
 
-def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) -> Plan:
+def _core_inputs(route: Route, wp_dist, headings, weather, landing_weight: float) -> dict:
+    """What the core's planners take for a route in the physical mode: the carrier Flight
+    (title, aircraft, scalars), the options array (mode 3), the node lists, the waypoints'
+    true courses and forecast rows, and the leg limits (bands, hemispheric remainders)."""
     from .flight import Flight, Waypoint, Weather, _options
 
-    alt = np.array(route.altitude_nodes, dtype=np.float64)
+    f64 = np.float64
+    alt = np.array(route.altitude_nodes, dtype=f64)
     vel_given = not isinstance(route.velocity_nodes, int)
     n = len(route.velocity_nodes) if vel_given else int(route.velocity_nodes)
-    vel = np.array(route.velocity_nodes if vel_given else np.zeros(n), dtype=np.float64)
-    m, p = len(alt), int(route.distance_nodes)
+    vel = np.array(route.velocity_nodes if vel_given else np.zeros(n), dtype=f64)
+    p = int(route.distance_nodes)
     if p < len(route.points):
         raise FlightInputError(f"nodes.distance: {p} distance nodes, fewer than the {len(route.points)} route points")
-    f64 = np.float64
     wx = [lv for levels in weather for lv in levels]
+    legs_mc = [leg.magnetic_course for leg in route.legs()]
+    legs_mc.append(legs_mc[-1])
+    ceiling = route.service_ceiling if route.service_ceiling is not None else float(alt[-1])
+    dep, arr = route.departure, route.arrival
+    # The carrier's mode is "report" (Flight knows no other); the options array says physical.
+    shell = Flight(title=route.title[:25], aircraft=route.aircraft, mode="report", service_ceiling=ceiling,
+                   departure_altitude=dep.pressure_altitude, departure_velocity=dep.velocity,
+                   arrival_altitude=arr.pressure_altitude, arrival_velocity=arr.velocity,
+                   landing_weight=landing_weight, altitude_nodes=tuple(alt),
+                   velocity_nodes=route.velocity_nodes, distance_nodes=p,
+                   climb_gradient=route.climb_gradient, two_percent=route.two_percent,
+                   waypoints=tuple(Waypoint(float(d), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
+                                   for d, h in zip(wp_dist, headings)))
+    return {
+        "flight": shell,
+        "opt": _options(shell, mode=MODE_PHYSICAL, altitude_given=1, velocity_given=int(vel_given)),
+        "alt": alt, "vel": vel, "wp_dist": np.asarray(wp_dist, dtype=f64),
+        "wp_heading": np.asarray(headings, dtype=f64), "wp_variation": np.zeros(len(wp_dist)),
+        "wx_count": np.array([len(levels) for levels in weather], dtype=np.int32),
+        "wx_alt": np.array([lv.altitude_ft for lv in wx], dtype=f64),
+        "wx_dir": np.array([lv.direction_deg for lv in wx], dtype=f64),
+        "wx_speed": np.array([lv.speed_kt for lv in wx], dtype=f64),
+        "wx_temp": np.array([lv.temperature_c for lv in wx], dtype=f64),
+        "lo": np.array([pt.min_altitude if pt.min_altitude is not None else -1e300 for pt in route.points], dtype=f64),
+        "hi": np.array([pt.max_altitude if pt.max_altitude is not None else 1e300 for pt in route.points], dtype=f64),
+        "offset": np.array([level_offset(mc, route.hemispheric) if route.hemispheric else -1.0 for mc in legs_mc],
+                           dtype=f64),
+    }
+
+
+def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) -> Plan:
+    x = _core_inputs(route, wp_dist, headings, weather, landing_weight)
+    shell, alt, vel = x["flight"], x["alt"], x["vel"]
+    f64 = np.float64
+    m, n, p = len(alt), len(vel), int(route.distance_nodes)
     dist = np.zeros(p, dtype=f64)
     W = np.zeros((m, n, p), dtype=f64, order="F")
     IOP = np.zeros((m, n, p), dtype=np.int32, order="F")
@@ -94,32 +132,13 @@ def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) 
     upd = [np.zeros(p, dtype=f64) for _ in range(4)]
     upd_seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]
     nan = np.full(p, np.nan)
-    lo = np.array([pt.min_altitude if pt.min_altitude is not None else -1e300 for pt in route.points], dtype=f64)
-    hi = np.array([pt.max_altitude if pt.max_altitude is not None else 1e300 for pt in route.points], dtype=f64)
-    legs_mc = [leg.magnetic_course for leg in route.legs()]
-    legs_mc.append(legs_mc[-1])
-    off = np.array([level_offset(mc, route.hemispheric) if route.hemispheric else -1.0 for mc in legs_mc], dtype=f64)
-    ceiling = route.service_ceiling if route.service_ceiling is not None else float(alt[-1])
-    dep, arr = route.departure, route.arrival
-    # A Flight carries the aircraft, the scalars and the title (the core is given the route).
-    shell = Flight(title=route.title[:25], aircraft=route.aircraft, mode="report", service_ceiling=ceiling,
-                   departure_altitude=dep.pressure_altitude, departure_velocity=dep.velocity,
-                   arrival_altitude=arr.pressure_altitude, arrival_velocity=arr.velocity,
-                   landing_weight=landing_weight, altitude_nodes=tuple(alt),
-                   velocity_nodes=route.velocity_nodes, distance_nodes=p,
-                   climb_gradient=route.climb_gradient, two_percent=route.two_percent,
-                   waypoints=tuple(Waypoint(float(d), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
-                                   for d, h in zip(wp_dist, headings)))
     evals, n2pct, mtow, status, message = _api.plan_physical(
-        route.aircraft.engine_code, route.aircraft.ac,
-        _options(shell, mode=MODE_PHYSICAL, altitude_given=1, velocity_given=int(vel_given)), alt, vel,
-        np.asarray(wp_dist, dtype=f64), np.asarray(headings, dtype=f64),
-        np.zeros(len(wp_dist)), np.array([len(levels) for levels in weather], dtype=np.int32),
-        np.array([lv.altitude_ft for lv in wx], dtype=f64), np.array([lv.direction_deg for lv in wx], dtype=f64),
-        np.array([lv.speed_kt for lv in wx], dtype=f64), np.array([lv.temperature_c for lv in wx], dtype=f64),
+        route.aircraft.engine_code, route.aircraft.ac, x["opt"], alt, vel,
+        x["wp_dist"], x["wp_heading"], x["wp_variation"], x["wx_count"],
+        x["wx_alt"], x["wx_dir"], x["wx_speed"], x["wx_temp"],
         nan.copy(), nan.copy(), nan.copy(),
         dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
-        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3], lo, hi, off)
+        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3], x["lo"], x["hi"], x["offset"])
     check_status(status, message)
     # In the physical mode the core's path altitudes are pressure altitudes (F-51), and it
     # reports the density only through the burn: density_altitude holds the node altitudes.
