@@ -18,7 +18,7 @@ module fuelplan_api
   use fp_planner, only: plan_section_4, plan_section_7, check_move_model
   use fp_physical, only: physical_density, density_altitude_of, route_weather, mach_number, &
     calibrated_airspeed, check_profiles, altimeter_pressure_altitude, wind_on_course, &
-    check_temperatures_c, check_altimeter
+    check_temperatures_c, check_altimeter, isa_temperature_k, KELVIN
   implicit none
   private
 
@@ -36,7 +36,7 @@ module fuelplan_api
     procedure_cruise, procedure_cruise_optimum, procedure_cruise_dp
 
   ! Issue 17 (the physical mode): the block at the end of this file.
-  public :: physical_air, physical_route_weather, airspeeds, field_pressure_altitude
+  public :: physical_air, physical_route_weather, airspeeds, field_pressure_altitude, isa_temperature
 
 contains
 
@@ -971,4 +971,18 @@ contains
       hp(i) = altimeter_pressure_altitude(elev(i), setting(i))
     end do
   end subroutine field_pressure_altitude
+
+  !> The ISA temperature (deg C) at pressure altitudes hp (ft).
+  subroutine isa_temperature(hp, temp_c, status, message)
+    real(dp), intent(in) :: hp(:)
+    real(dp), intent(inout) :: temp_c(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: i
+    call same_size(size(hp), size(temp_c), status, message)
+    if (status /= FP_OK) return
+    do i = 1, size(hp)
+      temp_c(i) = isa_temperature_k(hp(i)) - KELVIN
+    end do
+  end subroutine isa_temperature
 end module fuelplan_api

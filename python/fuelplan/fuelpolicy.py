@@ -74,8 +74,9 @@ def cruise_burn(aircraft, altitude_ft: float, tas_kt: float, minutes: float, wei
     api = _wrapped.Fuelplan_Api
     rho = np.zeros(1)
     hd = np.zeros(1)
-    # ISA temperature at the pressure altitude: 15 C less 1.98 C per 1,000 ft (6.5 K/km).
-    temp = np.array([15.0 - 0.0065 * min(altitude_ft * 0.3048, 11000.0)])
+    temp = np.zeros(1)
+    status, message = api.isa_temperature(np.array([float(altitude_ft)]), temp)
+    check_status(status, message)
     status, message = api.physical_air(np.array([float(altitude_ft)]), temp, rho, hd)
     check_status(status, message)
     t = minutes * 60.0

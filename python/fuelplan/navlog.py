@@ -40,7 +40,12 @@ _FPS_PER_KT = _FT_PER_NMI / 3600.0
 
 
 def _isa_c(hp):
-    return 15.0 - 0.0065 * np.minimum(np.asarray(hp) * 0.3048, 11000.0)
+    """The ISA temperature (deg C) at pressure altitudes hp (ft), from the core."""
+    hp = np.atleast_1d(np.asarray(hp, dtype=np.float64)).copy()
+    out = np.zeros_like(hp)
+    status, message = _api.isa_temperature(hp, out)
+    check_status(status, message)
+    return out
 
 
 @dataclass(frozen=True)
@@ -61,6 +66,7 @@ class NavLog:
         tas = np.asarray(plan.tas, dtype=np.float64)
         burn, time_s = plan.segment_burn, plan.segment_time
         nseg = len(d) - 1
+
         wp = rp.waypoint_distance
         leg_of = np.clip(np.searchsorted(wp, d[:-1], side="right") - 1, 0, len(rp.legs) - 1)
         course = np.array([rp.legs[i].true_course for i in leg_of])
@@ -82,6 +88,7 @@ class NavLog:
         cross = 0.5 * (ends["a"][3] + ends["b"][3])
         hmean = 0.5 * (hp[:-1] + hp[1:])
         vmean = 0.5 * (tas[:-1] + tas[1:])
+        isa = _isa_c(hmean)
         cas, mach = np.zeros(nseg), np.zeros(nseg)
         status, message = _api.airspeeds(hmean.copy(), temp.copy(), vmean.copy(), cas, mach)
         check_status(status, message)
@@ -115,7 +122,7 @@ class NavLog:
                 "pressure_altitude_start_ft": float(hp[k]), "pressure_altitude_ft": float(hp[k + 1]),
                 "tas_kt": float(vmean[k]), "cas_kt": float(cas[k]), "mach": float(mach[k]),
                 "ground_speed_kt": float(gs[k]), "headwind_kt": float(head[k]), "crosswind_kt": float(cross[k]),
-                "temperature_c": float(temp[k]), "isa_deviation_c": float(temp[k] - _isa_c(hmean[k])),
+                "temperature_c": float(temp[k]), "isa_deviation_c": float(temp[k] - isa[k]),
                 "fuel_flow_lb_h": float(burn[k] / time_s[k] * 3600.0), "time_min": float(time_s[k] / 60.0),
                 "eta": eta, "fuel_lb": float(burn[k]), "fuel_remaining_lb": remaining,
             })
