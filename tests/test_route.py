@@ -488,3 +488,52 @@ def test_inner_loop_gives_the_move_models_burn_in_physical_mode(planned):
     assert status == 0, message
     assert compared > 1000 and mismatched == 0 and time_abs == 0.0
     assert burn_rel <= 64 * np.finfo(np.float64).eps
+
+
+# --- generated routes: the invariants of a physical plan ---------------------------------------
+
+from hypothesis import HealthCheck, event, given, settings, strategies as st  # noqa: E402
+
+_STATIONS = ["LIT", "MEM", "BHM", "ATL", "JAN", "STL", "BNA", "MSY", "SHV", "TUL", "OKC", "DAL", "IND", "CVG"]
+
+
+@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@given(ids=st.lists(st.sampled_from(_STATIONS), min_size=2, max_size=4, unique=True),
+       rule=st.sampled_from([None, "IFR"]), band=st.sampled_from([None, 20000.0, 24000.0]),
+       fob=st.floats(2500.0, 3600.0))
+def test_generated_routes_keep_the_invariants(route, ids, rule, band, fob):
+    from fuelplan.route import RoutePoint
+    from fuelplan.winds import stations
+
+    table = stations()
+    pts = [RoutePoint(name=s, lat=table[s].lat, lon=table[s].lon, station=s) for s in ids]
+    pts[0] = dataclasses.replace(pts[0], altitude=1000.0, velocity=160.0)
+    pts[-1] = dataclasses.replace(pts[-1], altitude=1000.0, velocity=160.0)
+    if band is not None and len(pts) > 2:
+        pts[1] = dataclasses.replace(pts[1], max_altitude=band)
+    r = dataclasses.replace(route, points=tuple(pts), hemispheric=rule, fuel_on_board=fob, alternate=None,
+                            zero_fuel_weight=8800.0, distance_nodes=max(12, len(pts)))
+    try:
+        rp = plan_route(r)
+    except fuelplan.InfeasibleFlightError as exc:
+        assert str(exc).startswith("no path satisfies")  # named, never a wrong plan
+        event("infeasible")
+        return
+    except FlightInputError as exc:
+        assert "short of taxi and trip fuel" in str(exc)  # a route too long for the fuel, by how much
+        event("fuel short")
+        return
+    event("planned")
+    legs, plan = rp.navlog.legs, rp.plan
+    assert legs[0]["pressure_altitude_start_ft"] == 1000.0 and legs[-1]["pressure_altitude_ft"] == 1000.0
+    assert all(leg["fuel_lb"] > 0 and leg["time_min"] > 0 and leg["ground_speed_kt"] > 0 for leg in legs)
+    assert np.all(np.diff(plan.weight) < 0)
+    assert math.fsum(leg["fuel_lb"] for leg in legs) == pytest.approx(plan.weight[0] - plan.weight[-1], rel=1e-12)
+    assert sum(leg["distance_nmi"] for leg in legs) == pytest.approx(sum(lg.distance_nmi for lg in rp.legs), rel=1e-9)
+    for k, leg in enumerate(legs[1:-1], start=1):
+        if rule and leg["pressure_altitude_start_ft"] == leg["pressure_altitude_ft"] >= 3000.0:
+            assert hemispheric_ok(leg["pressure_altitude_ft"], leg["magnetic_course"])
+    if band is not None and len(pts) > 2:
+        d, hp = plan.distance_nodes, plan.pressure_altitude
+        inside = (d >= rp.waypoint_distance[1]) & (d <= rp.waypoint_distance[2])
+        assert hp[inside].max() <= band
