@@ -137,8 +137,9 @@ def _plan_route(args) -> int:
     from . import export, report
     from .routeplan import plan_route_file
 
-    if args.plot:
-        raise FuelplanError("--plot: not available for route files")
+    for flag in ("plot", "tail"):
+        if getattr(args, flag, None):
+            raise FuelplanError(f"--{flag}: not available for route files")
     if args.mode not in (None, "physical"):
         raise FuelplanError(f"--mode: {args.mode}: a route file is planned in the physical mode only")
     if args.method != "section4":
