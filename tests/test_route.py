@@ -399,10 +399,9 @@ def test_plot_title_fuel_is_the_sum_of_the_segment_burns(tmp_path):
 
 
 def test_readme_shows_the_route_file_and_its_navigation_log(capsys):
-    readme = (data_path("routes", "little_rock_atlanta.toml").parents[2] / "README.md")
-    if not readme.exists():
-        pytest.skip("README.md is not beside an installed package")
-    text = readme.read_text()
+    from conftest import FIXTURES
+
+    text = (FIXTURES.parent / "README.md").read_text()   # the repository's README, as test_update does
     block = re.search(r"prints, leg by leg.*?```text\n(.*?)```", text, re.S).group(1)
     assert main(["plan", str(ROUTE)]) == 0
     out = capsys.readouterr().out.splitlines()
