@@ -17,7 +17,7 @@ import fuelplan
 from fuelplan.errors import AircraftError, FlightInputError, InfeasibleFlightError
 from fuelplan.flight import plan
 from fuelplan.flightfile import load_flight
-from fuelplan.section7 import (compare_methods, fit_ridge, move_count, plan_restricted_move,
+from fuelplan.section7 import (ridge_missing, compare_methods, fit_ridge, move_count, plan_restricted_move,
                                read_handbook, ridge_array, RIDGE_NAMES)
 
 from conftest import FIXTURES
@@ -415,3 +415,39 @@ def test_cli_plan_method_and_compare(handbook_flight):
     text = _cli("compare-methods", str(APPENDIX_D))
     assert "restricted move, no constraints" in text and "infeasible" in text
     assert "C5 = 0.6976" in _cli("fit-ridge", "--toml")
+
+
+def test_section7_commands_without_ridge_constants_run_section4_and_name_what_is_missing(tmp_path):
+    # Issue 17: "Any Section 7 command on an aircraft without ridge constants still runs what it
+    # can and says what it lacks". The Cessna 421C file has no [ridge] table.
+    text = HANDBOOK_FLIGHT.read_text().replace('aircraft = "king_air_200"', 'aircraft = "cessna_421c"')
+    assert 'aircraft = "cessna_421c"' in text
+    path = tmp_path / "c421_300nmi.toml"
+    path.write_text(text)
+    flight = load_flight(path)
+    s4 = plan(flight)
+    cmp = compare_methods(flight)
+    assert [r.name for r in cmp.rows] == ["Section 4"]  # (P = 19 already is the plane's diagonals)
+    assert cmp.rows[0].fuel == s4.departure_weight - s4.arrival_weight
+    assert "[ridge]" in cmp.missing and "fuelplan fit-ridge" in cmp.missing
+    run = subprocess.run([sys.executable, "-m", "fuelplan", "compare-methods", str(path)],
+                         capture_output=True, text=True)
+    assert run.returncode == 2  # README: Section 4 printed, Section 7 not run, exit status 2
+    lines = run.stdout.splitlines()
+    assert any(line.startswith("Section 4 ") and f"{s4.departure_weight - s4.arrival_weight:.2f}" in line
+               for line in lines)
+    missing = [line for line in lines if "not run" in line]
+    assert len(missing) == 1 and "Cessna 421C" in missing[0] and "fit-ridge" in missing[0]
+    assert "restricted move," not in run.stdout
+    run = subprocess.run([sys.executable, "-m", "fuelplan", "compare-methods", str(path), "--json"],
+                         capture_output=True, text=True)
+    doc = json.loads(run.stdout)
+    assert run.returncode == 2 and [r["name"] for r in doc["rows"]] == ["Section 4"]
+    assert "fit-ridge" in doc["section7_missing"] and "[ridge]" in run.stderr
+    run = subprocess.run([sys.executable, "-m", "fuelplan", "plan", str(path), "--method", "restricted-move",
+                          "--json"], capture_output=True, text=True)
+    doc = json.loads(run.stdout)
+    assert run.returncode == 2 and "fit-ridge" in doc["section7_missing"]
+    assert doc["departure_weight"] == pytest.approx(s4.departure_weight, rel=1e-12)
+    # the King Air has its [ridge] table
+    assert ridge_missing(fuelplan.load_aircraft("king_air_200")) is None

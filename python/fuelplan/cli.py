@@ -96,7 +96,15 @@ def _cmd_plan(args) -> int:
     if args.mode:
         flight = dataclasses.replace(flight, mode=args.mode)
     flight, tail = _tail_flight(args, flight)  # issue 13: the tail's fuel-flow correction
+    missing = None
     if args.method == "restricted-move":  # Section 7 (python/fuelplan/section7.py)
+        from .section7 import ridge_missing
+
+        missing = ridge_missing(flight.aircraft)
+    if missing:
+        if args.plane is not None:
+            raise FuelplanError(f"--plane: {missing}")
+    elif args.method == "restricted-move":
         status = _plan_restricted_move(args, flight, plot)
         if tail:
             print(f"fuelplan: {tail.note}", file=sys.stderr)
@@ -104,6 +112,8 @@ def _cmd_plan(args) -> int:
     result = plan(flight, updates=file.updates, departure_weight=file.departure_weight)
     if args.json:
         doc = export.plan_json(result)
+        if missing:
+            doc["section7_missing"] = missing
         if tail:
             doc["tail_correction"] = tail.as_json()
         if flight.aircraft.engine == "polar_jet" or flight.aircraft["MMO"] > 0 or flight.aircraft["VMO"] > 0:
@@ -122,6 +132,8 @@ def _cmd_plan(args) -> int:
         if file.mode_assumed and not args.mode:
             print(report.assumed_mode_note(args.flight))
         print(report.full_report(result), end="")
+        if missing:
+            print(f"Section 7 (--method restricted-move) not run: {missing}")
     if tail and not args.json:
         print(f"fuelplan: {tail.note}", file=sys.stderr if args.csv else sys.stdout)
     if plot:
@@ -129,6 +141,10 @@ def _cmd_plan(args) -> int:
 
         sys.stdout.flush()
         plot_plan(result, plot)
+    if missing:  # the Section 4 plan is printed; Section 7 could not run (README: exit status 2)
+        if args.json or args.csv:
+            print(f"fuelplan: error: {missing}", file=sys.stderr)
+        return 2
     return 0
 
 
@@ -196,6 +212,10 @@ def _cmd_compare(args) -> int:
 
         sys.stdout.flush()
         plot_profiles(cmp, plot, profile=args.profile)
+    if cmp.missing:  # Section 4 is printed; Section 7 could not run (README: exit status 2)
+        if args.json:
+            print(f"fuelplan: error: {cmp.missing}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -124,7 +124,9 @@ def method_comparison_json(cmp: MethodComparison) -> dict:
             "rows": [{"name": r.name, "fuel": r.fuel, "forward_fuel": r.forward, "time": r.time,
                       "burn_evaluations": r.evaluations, "structure": r.structure, "note": r.note,
                       "distance": arr(r.distance), "density_altitude": arr(r.altitude), "tas": arr(r.tas)}
-                     for r in cmp.rows]}
+                     for r in cmp.rows],
+            # what Section 7 lacks when its rows could not be computed (null when they were)
+            "section7_missing": cmp.missing or None}
 
 
 def ridge_toml(fit: RidgeFit, source: str = "") -> str:

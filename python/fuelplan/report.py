@@ -151,6 +151,8 @@ def method_comparison_report(cmp: MethodComparison) -> str:
         fuel = f"{r.fuel:9.2f}" if r.fuel is not None else f"{'-':>9}"
         lines.append(f"{r.name:<44} {fuel} {r.forward:9.2f} {rel:>7} {r.time / 60.0:9.1f} "
                      f"{(r.evaluations if r.evaluations is not None else '-'):>8}  {r.structure}")
+    if cmp.missing:
+        lines.append(f"{'Section 7, restricted move':<44} not run: {cmp.missing}")
     notes = [f"  {r.name}: {r.note}" for r in cmp.rows if r.note]
     lines += ["", "fuel: the dynamic program's, departure weight less landing weight; fwd: the sum of the",
               "path's burns flown forward from that departure weight (E.1.3 item 11); vs S4: against",

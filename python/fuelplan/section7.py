@@ -30,7 +30,7 @@ from .errors import AircraftError, FlightInputError, InfeasibleFlightError, chec
 from .flight import Flight, Plan, Update, _options, freeze_arrays, plan, unreachable_as_nan
 
 __all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "PLANE", "POINTS", "RidgeFit", "RestrictedPlan", "MethodComparison",
-           "ComparisonRow", "read_handbook", "fit_ridge", "ridge_array", "plan_restricted_move",
+           "ComparisonRow", "read_handbook", "fit_ridge", "ridge_array", "ridge_missing", "plan_restricted_move",
            "fly_profile", "compare_methods", "move_count"]
 
 _api = _wrapped.Fuelplan_Api
@@ -128,12 +128,22 @@ def fit_ridge(table: str | Path = HANDBOOK_TABLE, trip_distance: float | None = 
                     velocity_rms=float(v_rms))
 
 
+def ridge_missing(aircraft: Aircraft) -> str | None:
+    """What Section 7 lacks for ``aircraft``: a one-line message naming the missing ``[ridge]``
+    constants and how to get them, or None when the aircraft file has them."""
+    if aircraft.ridge:
+        return None
+    return (f"ridge: {aircraft.name} has no [ridge] constants, so Section 7's restricted-move planner "
+            "cannot run (fit them to a handbook climb/cruise/descent table with `fuelplan fit-ridge "
+            "TABLE.csv --toml` and add the [ridge] table it prints to the aircraft file)")
+
+
 def ridge_array(aircraft: Aircraft) -> np.ndarray:
     """The aircraft's ``[ridge]`` constants as the core's array."""
     ridge = aircraft.ridge
-    if not ridge:
-        raise AircraftError(f"ridge: {aircraft.name} has no [ridge] constants (fit them with "
-                            "`fuelplan fit-ridge TABLE.csv` and add the table to the aircraft file)")
+    missing = ridge_missing(aircraft)
+    if missing:
+        raise AircraftError(missing)
     rc = np.zeros(len(RIDGE_NAMES))
     for idx, name in enumerate(RIDGE_NAMES):
         if name in _UNUSED:
@@ -294,6 +304,8 @@ class MethodComparison:
 
     flight: Flight
     rows: list = dataclasses.field(default_factory=list)
+    #: what Section 7 lacks (:func:`ridge_missing`), when its planner could not run; else ""
+    missing: str = ""
 
     def row(self, name: str) -> ComparisonRow:
         return next(r for r in self.rows if r.name == name)
@@ -310,7 +322,8 @@ def compare_methods(flight: Flight, plane: tuple[int, int] = PLANE,
                     profile: str | Path | None = None) -> MethodComparison:
     """Section 4 (as the flight gives it, and with as many distance nodes as the plane has
     diagonals when that differs) against the restricted-move planner without and with
-    Section 4.3's constraints; with ``profile`` (a handbook table CSV) that profile flown
+    Section 4.3's constraints (for an aircraft without ``[ridge]`` constants only the Section 4
+    rows, and ``missing`` says what Section 7 lacks); with ``profile`` (a handbook table CSV) that profile flown
     through the same fuel model from the Section 4 departure weight (:func:`fly_profile`)."""
     cmp = MethodComparison(flight)
     s4 = plan(flight)
@@ -320,7 +333,8 @@ def compare_methods(flight: Flight, plane: tuple[int, int] = PLANE,
     if flight.distance_nodes != q:
         s4q = plan(dataclasses.replace(flight, distance_nodes=q))
         cmp.rows.append(_section4_row(f"Section 4, P = {q}", s4q))
-    for constrained in (False, True):
+    cmp.missing = ridge_missing(flight.aircraft) or ""
+    for constrained in (() if cmp.missing else (False, True)):
         name = "restricted move, " + ("Section 4.3 constraints" if constrained else "no constraints")
         try:
             rm = plan_restricted_move(flight, plane, constrained=constrained)
