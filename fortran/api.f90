@@ -13,6 +13,7 @@ module fuelplan_api
   use fp_atmosphere, only: isa_density, density_a14, pressure_altitude_step5, check_temperatures
   use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow, check_segments
   use fp_problem, only: i8
+  use fp_matrix, only: insert_distance_nodes, strictly_increasing
   use fp_flight, only: NOPT, option_name
   use fp_ridge, only: NRIDGE, fit_ridge
   use fp_planner, only: plan_section_4, plan_section_7, check_move_model
@@ -36,7 +37,8 @@ module fuelplan_api
     procedure_cruise, procedure_cruise_optimum, procedure_cruise_dp
 
   ! Issue 17 (the physical mode): the block at the end of this file.
-  public :: physical_air, physical_route_weather, airspeeds, field_pressure_altitude, isa_temperature
+  public :: physical_air, physical_route_weather, airspeeds, field_pressure_altitude, isa_temperature, &
+    distance_nodes
 
 contains
 
@@ -985,4 +987,28 @@ contains
       temp_c(i) = isa_temperature_k(hp(i)) - KELVIN
     end do
   end subroutine isa_temperature
+
+  !> Section 4.2's distance nodes d (nmi) for waypoints at wp_dist (nmi, strictly increasing,
+  !> the first 0): the waypoints, then midpoints inserted in the largest gap, as `plan` places
+  !> them; size(d) = P >= size(wp_dist). The physical mode samples its weather at these nodes
+  !> (issue 17, FIDELITY F-100).
+  subroutine distance_nodes(wp_dist, d, status, message)
+    real(dp), intent(in) :: wp_dist(:)
+    real(dp), intent(inout) :: d(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    integer :: wp_before(size(d))
+    logical :: is_wp(size(d))
+    status = FP_OK
+    message = ''
+    if (size(wp_dist) < 2 .or. size(d) < size(wp_dist)) then
+      call set_error(status, message, FP_ERR_SIZE, 'distance nodes: at least as many as the waypoints (two or more)')
+      return
+    end if
+    if (wp_dist(1) /= 0.0_dp .or. .not. strictly_increasing(wp_dist)) then
+      call set_error(status, message, FP_ERR_VALUE, 'waypoints.distance: must start at 0 and be strictly increasing')
+      return
+    end if
+    call insert_distance_nodes(wp_dist, d, wp_before, is_wp)
+  end subroutine distance_nodes
 end module fuelplan_api

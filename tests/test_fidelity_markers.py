@@ -9,7 +9,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 ENTRIES = sorted({entry for page in (ROOT / "docs").glob("*.md")
-                  for entry in re.findall(r"^\*\*(F-\d\d) ", page.read_text(), re.M)})
+                  for entry in re.findall(r"^\*\*(F-\d\d\d?) ", page.read_text(), re.M)})
 
 # Entries whose marker is not in the code yet (each a strict xfail, to be removed when added).
 _PENDING_IN_FORTRAN: dict[str, str] = {}
@@ -19,7 +19,7 @@ def _marked() -> set[str]:
     found = set()
     for folder, pattern in (("fortran", "*.f90"), ("python", "*.py"), ("fixtures", "*.toml")):
         for path in (ROOT / folder).rglob(pattern):
-            found.update(re.findall(r"FIDELITY (F-\d\d)\b", path.read_text()))
+            found.update(re.findall(r"FIDELITY (F-\d\d\d?)\b", path.read_text()))
     return found
 
 

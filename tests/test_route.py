@@ -160,37 +160,74 @@ def test_route_is_planned_in_physical_mode_over_fb_stations(route, planned):
                                    "fuel_flow_lb_h", "time_min", "fuel_lb", "fuel_remaining_lb"}
 
 
-def test_one_leg_wind_and_ground_speed_by_hand(route, planned):
-    """The segment MEM+23 -> MEM+46 at FL270, recomputed from the bulletin's groups by hand.
+def _haversine_nmi(lat1, lon1, lat2, lon2):
+    """Great-circle distance on the sphere of F-44 (radius 6371.0088 km = 3440.07 nmi)."""
+    p1, p2 = math.radians(lat1), math.radians(lat2)
+    h = (math.sin((p2 - p1) / 2) ** 2
+         + math.cos(p1) * math.cos(p2) * math.sin(math.radians(lon2 - lon1) / 2) ** 2)
+    return 2 * 6371.0088 / 1.852 * math.asin(math.sqrt(h))
 
-    fbus31_2026-04-15.txt:
-      MEM ... 24000 "2358-22" = 230 deg 58 kt -22 C;  30000 "236738" = 230 deg 67 kt -38 C
-      BHM ... 24000 "2427-21" = 240 deg 27 kt -21 C;  30000 "243737" = 240 deg 37 kt -37 C
-    FL270 is halfway between 24,000 and 30,000 ft: MEM 230 deg 62.5 kt -30 C, BHM 240 deg 32 kt
-    -29 C (same directions, so the vector means are the speeds' means). Along the leg the wind
-    vector is (1 - f) MEM + f BHM, f the fraction of the leg flown.
+
+def _idw_by_hand(lat, lon, groups):
+    """F-44 by hand at one level: the from-direction vectors (E = s sin dir, N = s cos dir)
+    weighted 1/d^2, the direction rounded to 0.1 deg as the profile rounds it; and the weighted
+    temperature. groups: {(lat, lon): (dir deg, speed kt, temp C)}."""
+    w = {k: 1.0 / _haversine_nmi(lat, lon, *k) ** 2 for k in groups}
+    ws = sum(w.values())
+    e = sum(w[k] * s * math.sin(math.radians(d)) for k, (d, s, t) in groups.items()) / ws
+    n = sum(w[k] * s * math.cos(math.radians(d)) for k, (d, s, t) in groups.items()) / ws
+    t = sum(w[k] * t for k, (d, s, t) in groups.items()) / ws
+    return round(math.degrees(math.atan2(e, n)) % 360.0, 1), math.hypot(e, n), t
+
+
+def test_one_leg_wind_and_ground_speed_by_hand(route, planned):
+    """The segment MEM -> MEM+23 at FL270, recomputed from the bulletin's groups by hand.
+
+    fbus31_2026-04-15.txt (levels 24000 and 30000; station coordinates from fb_stations.csv):
+      MEM 35.0500 -89.9667  "2358-22" = 230 deg 58 kt -22 C;  "236738" = 230 deg 67 kt -38 C
+      LIT 34.6667 -92.1667  "2265-22" = 220 deg 65 kt -22 C;  "236638" = 230 deg 66 kt -38 C
+      HSV 34.5500 -86.7667  "2537-21" = 250 deg 37 kt -21 C;  "244537" = 240 deg 45 kt -37 C
+    The weather is sampled at each distance node (F-100): the node MEM is the station (its row
+    alone, F-44); MEM+23 lies on the MEM-BHM geodesic, its three nearest stations MEM, LIT,
+    HSV (F-44's inverse-distance weights). FL270 is halfway between 24,000 and 30,000 ft
+    (F-46: linear in the wind's components). The segment's wind is the mean of its two ends
+    (F-46), on the leg's true course.
     """
+    from geographiclib.geodesic import Geodesic
+
     text = (data_path("weather", "fbus31_2026-04-15.txt")).read_text()
     assert "MEM 2018 2124+12 2123+11 2224+03 2339-09 2358-22 236738 247147 259157" in text
-    assert "BHM 2110 2120+13 2012+11 2117+05 2420-07 2427-21 243737 254846 265057" in text
+    assert "LIT 2018 2225+14 2326+11 2327+04 2347-10 2265-22 236638 227148 750157" in text
+    assert "HSV 2013 2116+14 2212+11 2217+04 2424-08 2537-21 244537 255546 255658" in text
+    mem, lit, hsv = (35.0500, -89.9667), (34.6667, -92.1667), (34.5500, -86.7667)
+    fl240 = {mem: (230, 58, -22), lit: (220, 65, -22), hsv: (250, 37, -21)}
+    fl300 = {mem: (230, 67, -38), lit: (230, 66, -38), hsv: (240, 45, -37)}
     legs = planned.navlog.legs
-    k = next(i for i, leg in enumerate(legs) if leg["from"] == "MEM+23")
+    k = next(i for i, leg in enumerate(legs) if leg["from"] == "MEM")
     leg = legs[k]
+    assert leg["to"] == "MEM+23"
     assert leg["pressure_altitude_start_ft"] == leg["pressure_altitude_ft"] == 27000.0
     d = planned.plan.distance_nodes
-    d_mem, d_bhm = planned.waypoint_distance[1], planned.waypoint_distance[2]
+    d_mem = planned.waypoint_distance[1]
     tc = route.legs()[1].true_course
+    end = Geodesic.WGS84.Direct(*mem, tc, (d[k + 1] - d_mem) * 1852.0)
+    near = sorted(fuelplan.winds.stations().values(),
+                  key=lambda st: _haversine_nmi(end["lat2"], end["lon2"], st.lat, st.lon))
+    assert [st.id for st in near[:3]] == ["MEM", "LIT", "HSV"]
+    assert _haversine_nmi(end["lat2"], end["lon2"], *hsv) < route.max_station_distance
     tas = 0.5 * (planned.plan.tas[k] + planned.plan.tas[k + 1])
     hw, xw, temp = [], [], []
-    for dk in (d[k], d[k + 1]):
-        f = (dk - d_mem) / (d_bhm - d_mem)
-        # east and north of the from-direction vector, then along and across the course
-        e = (1 - f) * 62.5 * math.sin(math.radians(230)) + f * 32.0 * math.sin(math.radians(240))
-        n = (1 - f) * 62.5 * math.cos(math.radians(230)) + f * 32.0 * math.cos(math.radians(240))
+    for lat, lon in (mem, (end["lat2"], end["lon2"])):
+        if (lat, lon) == mem:
+            lo, hi = fl240[mem], fl300[mem]
+        else:
+            lo, hi = _idw_by_hand(lat, lon, fl240), _idw_by_hand(lat, lon, fl300)
+        e = 0.5 * (lo[1] * math.sin(math.radians(lo[0])) + hi[1] * math.sin(math.radians(hi[0])))
+        n = 0.5 * (lo[1] * math.cos(math.radians(lo[0])) + hi[1] * math.cos(math.radians(hi[0])))
         c = math.radians(tc)
         hw.append(n * math.cos(c) + e * math.sin(c))
         xw.append(e * math.cos(c) - n * math.sin(c))
-        temp.append((1 - f) * -30.0 + f * -29.0)
+        temp.append(0.5 * (lo[2] + hi[2]))
     hw, xw, temp = sum(hw) / 2, sum(xw) / 2, sum(temp) / 2
     gs = math.sqrt(tas ** 2 - xw ** 2) - hw      # A-13's wind triangle
     assert leg["headwind_kt"] == pytest.approx(hw, rel=1e-9)
@@ -477,8 +514,7 @@ def test_inner_loop_gives_the_move_models_burn_in_physical_mode(planned):
     from fuelplan.routeplan import _core_inputs
 
     rp = planned
-    x = _core_inputs(rp.route, rp.waypoint_distance, [leg.true_course for leg in rp.legs] + [rp.legs[-1].true_course],
-                     rp.weather, rp.fuel.landing_weight)
+    x = _core_inputs(rp.route, rp.samples, rp.fuel.landing_weight)
     out = API.move_model_check(
         rp.route.aircraft.engine_code, rp.route.aircraft.ac, x["opt"], x["alt"], x["vel"], x["wp_dist"],
         x["wp_heading"], x["wp_variation"], x["wx_count"], x["wx_alt"], x["wx_dir"], x["wx_speed"],
@@ -536,3 +572,164 @@ def test_generated_routes_keep_the_invariants(route, ids, rule, band, fob):
         d, hp = plan.distance_nodes, plan.pressure_altitude
         inside = (d >= rp.waypoint_distance[1]) & (d <= rp.waypoint_distance[2])
         assert hp[inside].max() <= band
+
+
+# --- the weather between route points: sampled along each leg (F-100) ----------------------------
+
+def _across_mem_route(extra: str = "", dep_extra: str = "", arr_extra: str = "") -> str:
+    """A 200-nmi leg whose midpoint is the MEM station: the departure and the arrival are
+    100 nmi from MEM on one geodesic through it (azimuths 270 and 90 deg at MEM)."""
+    from geographiclib.geodesic import Geodesic
+
+    mem = (35.0500, -89.9667)
+    a = Geodesic.WGS84.Direct(*mem, 270.0, 100.0 * 1852.0)
+    c = Geodesic.WGS84.Direct(*mem, 90.0, 100.0 * 1852.0)
+    return f"""
+title = "ACROSS MEM"
+aircraft = "king_air_200"
+weather = "fbus31_2026-04-15.txt"
+departure_time = 2026-04-15T16:00:00Z
+landing_weight = 11000.0
+{extra}
+[nodes]
+altitude = [6000.0, 9000.0, 12000.0]
+velocity = [160.0, 200.0, 240.0]
+distance = 5
+[[route]]
+name = "WEST"
+lat = {a['lat2']!r}
+lon = {a['lon2']!r}
+altitude = 1000.0
+velocity = 160.0
+{dep_extra}
+[[route]]
+name = "EAST"
+lat = {c['lat2']!r}
+lon = {c['lon2']!r}
+altitude = 1000.0
+velocity = 160.0
+{arr_extra}
+"""
+
+
+def test_weather_is_sampled_along_the_leg_at_each_distance_node():
+    """One leg, WEST - EAST, 200 nmi, passing over MEM at its midpoint. Before F-100 the wind
+    there was the mean of the two ends' forecasts; now the midpoint is a sample with
+    Bulletin.profile at its latitude and longitude, which within 1 nmi of MEM is MEM's row
+    alone (F-44): at 24,000 ft "2358-22" = 230 deg 58 kt -22 C."""
+    rp = plan_route(parse_route(_across_mem_route(), "across_mem", base=ROUTE.parent))
+    s = rp.samples
+    # Section 4.2's nodes of one 200-nmi leg with P = 5: 0, 50, 100, 150, 200 nmi
+    assert rp.plan.distance_nodes.tolist() == pytest.approx([0.0, 50.0, 100.0, 150.0, 200.0], abs=1e-6)
+    assert s.distance.tolist() == rp.plan.distance_nodes.tolist()
+    assert s.names == ("WEST", "WEST+50", "WEST+100", "WEST+150", "EAST")
+    mid = 2
+    assert _haversine_nmi(s.lat[mid], s.lon[mid], 35.0500, -89.9667) < 0.01
+    # the sample is Bulletin.profile at that point, temperatures filled (F-44)
+    expect = fuelplan.winds.fill_temperatures(rp.bulletin.profile(s.lat[mid], s.lon[mid]))
+    assert s.levels[mid] == expect
+    lv = next(x for x in s.levels[mid] if x.altitude_ft == 24000.0)
+    assert (lv.direction_deg, lv.speed_kt, lv.temperature_c) == (230.0, 58.0, -22.0)
+    # the core's weather at the midpoint node, on the leg's course, is MEM's group by hand
+    course = rp.legs[0].true_course
+    levels = [x for lvs in s.levels for x in lvs]
+    out = [np.zeros(3) for _ in range(4)]
+    status, message = API.physical_route_weather(
+        np.array(s.distance), np.array([len(x) for x in s.levels], dtype=np.int32),
+        np.array([x.altitude_ft for x in levels]), np.array([x.direction_deg for x in levels]),
+        np.array([x.speed_kt for x in levels]), np.array([x.temperature_c for x in levels]),
+        np.array([0.0, 100.0, 200.0]), np.full(3, 24000.0), np.full(3, course), *out)
+    assert status == 0, message
+    temp, _, head, cross = out
+    assert head[1] == pytest.approx(58.0 * math.cos(math.radians(230.0 - course)), rel=1e-12)
+    assert cross[1] == pytest.approx(58.0 * math.sin(math.radians(230.0 - course)), rel=1e-12)
+    assert temp[1] == pytest.approx(-22.0, rel=1e-12)
+    # MEM's wind differs from both ends' and from what the ends alone would interpolate to
+    ends = [next(x for x in s.levels[i] if x.altitude_ft == 24000.0) for i in (0, 4)]
+    assert all(abs(e.speed_kt - 58.0) > 3.0 for e in ends)
+    assert abs(head[1] - 0.5 * (head[0] + head[2])) > 2.0
+
+
+def test_a_leg_sample_far_from_every_station_names_the_leg():
+    # MEM and BHM are stations; with a 20-nmi radius the samples between them have none.
+    text = """
+title = "MEM BHM"
+aircraft = "king_air_200"
+weather = "fbus31_2026-04-15.txt"
+landing_weight = 11000.0
+max_station_distance = 20.0
+[nodes]
+altitude = [6000.0, 9000.0]
+velocity = [160.0, 200.0]
+distance = 3
+[[route]]
+id = "MEM"
+altitude = 341.0
+velocity = 160.0
+[[route]]
+id = "BHM"
+altitude = 644.0
+velocity = 160.0
+"""
+    with pytest.raises(FlightInputError, match=r"route leg MEM-BHM at [\d.]+ nmi from MEM \(3[34]\.\d+, -8[789]\.\d+\)"):
+        plan_route(parse_route(text, "mem_bhm", base=ROUTE.parent))
+
+
+# --- FB levels through 12,000 ft MSL as pressure altitudes (F-101) --------------------------------
+
+def _pressure_altitude_by_hand(msl_ft, inhg):
+    """The altimeter's relation (F-53): hp = h + T0/L (1 - (P/P0)^(R L/g0)), ICAO constants."""
+    t0_l_ft = 288.15 / 0.0065 / 0.3048
+    n = 287.05287 * 0.0065 / 9.80665
+    return msl_ft + t0_l_ft * (1.0 - (inhg * 3386.389 / 101325.0) ** n)
+
+
+def test_msl_levels_become_pressure_altitudes_with_the_altimeter_setting():
+    # one setting (the departure's): every sample; 30.42 inHg is ~0.5 inHg above standard, so
+    # a level of 9,000 ft MSL is some 460 ft lower in pressure altitude.
+    rp = plan_route(parse_route(_across_mem_route(dep_extra="altimeter = 30.42"), "a", base=ROUTE.parent))
+    for levels in rp.samples.levels:
+        alts = [lv.altitude_ft for lv in levels]
+        assert alts[-5:] == [18000.0, 24000.0, 30000.0, 34000.0, 39000.0]   # pressure altitudes as printed
+        assert alts[:-5] == pytest.approx([_pressure_altitude_by_hand(h, 30.42) for h in (3000, 6000, 9000, 12000)],
+                                          abs=1e-6)
+    assert _pressure_altitude_by_hand(9000.0, 30.42) == pytest.approx(9000.0 - 460.0, abs=10.0)
+    assert any("30.42 inHg" in n and "F-101" in n for n in rp.notes)
+    # both ends: linear in route distance; at the midpoint (MEM, 100 of 200 nmi) 30.02 inHg
+    rp = plan_route(parse_route(_across_mem_route(dep_extra="altimeter = 30.42", arr_extra="altimeter = 29.62"),
+                                "b", base=ROUTE.parent))
+    mid = rp.samples.levels[2]
+    assert rp.samples.altimeter[2] == pytest.approx(30.02, abs=1e-12)
+    lv = next(x for x in mid if x.altitude_ft < 9000.0 and x.altitude_ft > 8000.0)
+    assert lv.altitude_ft == pytest.approx(_pressure_altitude_by_hand(9000.0, 30.02), abs=1e-6)
+    assert (lv.direction_deg, lv.speed_kt, lv.temperature_c) == (210.0, 23.0, 11.0)   # MEM 9000 "2123+11"
+
+
+def test_without_an_altimeter_setting_the_plan_says_msl_levels_are_taken_as_pressure_altitudes(planned):
+    assert any("taken as pressure altitudes" in n and "F-101" in n for n in planned.notes)
+    assert [lv.altitude_ft for lv in planned.samples.levels[0]][:4] == [3000.0, 6000.0, 9000.0, 12000.0]
+    assert "taken as pressure altitudes" in report.navlog_report(planned)
+
+
+# --- the mode planned, carried by the plan's Flight (F-102) ---------------------------------------
+
+def test_the_route_plans_flight_carries_the_physical_mode(planned, capsys):
+    from fuelplan.flight import MODES, OPTION_NAMES, plan
+    from fuelplan.routeplan import MODE_PHYSICAL, _core_inputs
+
+    assert MODES["physical"] == MODE_PHYSICAL == 3   # fortran/problem.f90 MODE_PHYSICAL = 3
+    assert planned.plan.flight.mode == "physical"
+    x = _core_inputs(planned.route, planned.samples, planned.fuel.landing_weight)
+    assert x["opt"][OPTION_NAMES.index("mode")] == 3.0
+    assert export.plan_json(planned.plan)["mode"] == "physical"
+    assert export.navlog_json(planned)["mode"] == "physical"
+    assert report.navlog_report(planned).splitlines()[0].endswith("(mode physical)")
+    # the report-form planners refuse it: its waypoints would be read in the report's units
+    with pytest.raises(FlightInputError, match="mode: 'physical'"):
+        plan(planned.plan.flight)
+    with pytest.raises(FlightInputError, match="mode: 'physical'"):
+        fuelplan.section7.plan_restricted_move(planned.plan.flight)
+    text = data_path("flights", "appendix_d.toml").read_text().replace('mode = "1982"', 'mode = "physical"')
+    assert 'mode = "physical"' in text
+    with pytest.raises(FlightInputError, match=r"mode: .*route files.*line \d+"):
+        fuelplan.flightfile.parse_flight(text, "f.toml")

@@ -268,7 +268,8 @@ def navlog_json(route_plan: RoutePlan) -> dict:
     rp = route_plan
     log = rp.navlog
     return {
-        "title": log.title, "mode": "physical", "aircraft": rp.route.aircraft.name,
+        # FIDELITY F-102: the mode the core planned, as the plan's Flight carries it
+        "title": log.title, "mode": rp.plan.flight.mode, "aircraft": rp.route.aircraft.name,
         "weather": str(rp.route.weather.name),
         "departure_time": rp.route.departure_time.isoformat() if rp.route.departure_time else None,
         "units": {"distance": "nmi", "course": "deg (true; magnetic = true + variation, variation west-positive)",
@@ -281,6 +282,12 @@ def navlog_json(route_plan: RoutePlan) -> dict:
         "route": [{"name": leg.start.name, "to": leg.end.name, "distance_nmi": leg.distance_nmi,
                    "true_course": leg.true_course, "variation": leg.variation,
                    "magnetic_course": leg.magnetic_course} for leg in rp.legs],
+        # where the weather was taken (F-100: one sample at each distance node) and the altimeter
+        # setting that turned its levels through 12,000 ft MSL into pressure altitudes (F-101)
+        "weather_samples": [{"name": n, "distance_nmi": float(d), "lat": float(la), "lon": float(lo),
+                             "altimeter_inhg": None if a != a else float(a)}
+                            for n, d, la, lo, a in zip(rp.samples.names, rp.samples.distance, rp.samples.lat,
+                                                       rp.samples.lon, rp.samples.altimeter)],
         "notes": list(rp.notes),
     }
 

@@ -23,8 +23,13 @@ __all__ = ["Weather", "Waypoint", "Flight", "Update", "Plan", "UpdatedPath", "pl
 
 _api = _wrapped.Fuelplan_Api
 
-#: The two modes (docs/fidelity.md): what the 1982 program did, and what the report says.
-MODES = {"1982": 1, "report": 2}
+#: The modes and the core's codes (docs/fidelity.md): what the 1982 program did, what the report
+#: says, and the physical mode of route files (issue 17, fortran/problem.f90 MODE_PHYSICAL).
+MODES = {"1982": 1, "report": 2, "physical": 3}
+
+#: The modes a Flight in the report's waypoint form is planned in (F-102): the physical mode
+#: takes pressure altitudes and temperatures in C from a route file (``fuelplan.plan_route``).
+REPORT_FORM_MODES = ("1982", "report")
 
 #: Section 4.3 step 2a(5): a node weight W above this (lb) marks a node that cannot be
 #: reached. The core's W_UNREACHABLE (fortran/kinds.f90); the one Python copy, used by
@@ -344,8 +349,17 @@ def _update_arrays(p: int, updates: Sequence[Update], departure_weight: float | 
     return h, v, w
 
 
+def _report_form(flight: Flight) -> None:
+    """A Flight's waypoints are the report's form: 1982 or report mode only. FIDELITY F-102."""
+    if flight.mode not in REPORT_FORM_MODES:
+        raise FlightInputError(f"mode: {flight.mode!r}: a Flight in the report's waypoint form is planned in "
+                               f"{' or '.join(REPORT_FORM_MODES)} mode; the physical mode plans route files "
+                               "(fuelplan.plan_route)")
+
+
 def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float | None = None) -> Plan:
     """Plan ``flight``: the optimum path of Section 4 and, with updates, Section 5's path."""
+    _report_form(flight)
     m, n, p = flight.m, flight.n, int(flight.distance_nodes)
     if m < 2 or n < 2 or p < 2:
         raise FlightInputError(f"nodes: counts must be at least 2 (got {m}, {n}, {p})")

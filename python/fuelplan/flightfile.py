@@ -150,6 +150,9 @@ def parse_flight_file(text: str, source: str = "<flight>", base: Path | None = N
     if base is not None and (base / aircraft).suffix == ".toml" and (base / aircraft).exists():
         aircraft = base / aircraft
     extra = {k: float(doc[k]) for k in ("climb_gradient", "two_percent") if k in doc}
+    if doc.get("mode") == "physical":  # FIDELITY F-102
+        raise FlightInputError("mode: \"physical\" is the mode of route files ([[route]]); a flight file in the "
+                               f"report's waypoint form is planned in 1982 or report mode ({lines.of('mode')})")
     flight = Flight(
         title=doc["title"], aircraft=load_aircraft(aircraft), mode=doc.get("mode", "report"),
         service_ceiling=float(doc["service_ceiling"]),

@@ -4,7 +4,7 @@ descent and totals that are the sums of the rows.
 
 Every number comes from the core: the path, burns and times from the dynamic program; the
 temperature, density, head- and crosswind from ``physical_route_weather`` at the segment's two
-ends on its leg's true course (the segment's value is the mean of its two ends, as the burn
+ends (the plan's weather samples, one at each distance node, F-100) on its leg's true course (the segment's value is the mean of its two ends, as the burn
 uses them, FIDELITY F-46); CAS and Mach from ``airspeeds`` at the segment's mean pressure
 altitude, temperature and TAS. The ground speed is the segment's slant distance over its time.
 
@@ -71,10 +71,12 @@ class NavLog:
         leg_of = np.clip(np.searchsorted(wp, d[:-1], side="right") - 1, 0, len(rp.legs) - 1)
         course = np.array([rp.legs[i].true_course for i in leg_of])
         var = np.array([rp.legs[i].variation for i in leg_of])
-        # Weather at both ends of each segment on the segment's course, from the core.
-        weather = rp.weather
+        # Weather at both ends of each segment on the segment's course, from the core, with the
+        # samples the plan used (one at each distance node, FIDELITY F-100).
+        weather = rp.samples.levels
         levels = [lv for lvs in weather for lv in lvs]
-        args = (np.asarray(wp, dtype=np.float64), np.array([len(x) for x in weather], dtype=np.int32),
+        args = (np.asarray(rp.samples.distance, dtype=np.float64).copy(),
+                np.array([len(x) for x in weather], dtype=np.int32),
                 np.array([lv.altitude_ft for lv in levels]), np.array([lv.direction_deg for lv in levels]),
                 np.array([lv.speed_kt for lv in levels]), np.array([lv.temperature_c for lv in levels]))
         ends = {}

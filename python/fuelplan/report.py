@@ -383,7 +383,7 @@ def navlog_report(route_plan: RoutePlan) -> str:
     rp = route_plan
     log = rp.navlog
     r = rp.route
-    lines = [f"NAVIGATION LOG  {r.title}", f"aircraft {r.aircraft.name}; weather {r.weather.name} "
+    lines = [f"NAVIGATION LOG  {r.title}  (mode {rp.plan.flight.mode})", f"aircraft {r.aircraft.name}; weather {r.weather.name} "
              f"(valid {rp.bulletin.valid:%d %H%MZ}, for use {rp.bulletin.use_from:%H%M}-{rp.bulletin.use_to:%H%MZ})"
              + (f"; departure {r.departure_time:%Y-%m-%d %H%MZ}" if r.departure_time else ""),
              "units: nmi; deg (TC true, MC magnetic = TC + variation, west-positive); ft pressure altitude; "

@@ -19,7 +19,8 @@ from .flight import Plan, readonly
 from .fuelpolicy import FuelPlan, cruise_burn, fuel_capacity
 from .route import NMI_M, Leg, Route, level_offset, load_route, wmm_model
 
-__all__ = ["RoutePlan", "plan_route", "plan_route_file", "MODE_PHYSICAL"]
+__all__ = ["RoutePlan", "WeatherSamples", "plan_route", "plan_route_file", "weather_samples", "distance_nodes",
+           "MODE_PHYSICAL"]
 
 _api = _wrapped.Fuelplan_Api
 
@@ -28,19 +29,46 @@ MODE_PHYSICAL = 3
 
 
 @dataclass(frozen=True)
+class WeatherSamples:
+    """Where the physical mode takes its weather (FIDELITY F-100): one sample at each distance
+    node of the plan, on its leg's WGS-84 geodesic, with the FB forecast there
+    (``Bulletin.profile``, F-44, temperatures filled). These samples are the waypoints the core
+    is given (so it interpolates, linearly in distance, only between neighbouring nodes); the
+    course of each is its leg's initial true course, its band and hemispheric remainder those
+    of its leg."""
+
+    distance: np.ndarray          #: nmi from the departure, per sample (the distance nodes)
+    names: tuple[str, ...]        #: a route point's name, or "POINT+nmi" along the leg from POINT
+    lat: np.ndarray               #: deg north
+    lon: np.ndarray               #: deg east
+    leg: np.ndarray               #: the index of the leg the sample lies on (the last leg for the arrival)
+    point: np.ndarray             #: the route point's index where the sample is one, else -1
+    heading: np.ndarray           #: the leg's true course, deg
+    levels: tuple[tuple, ...]     #: per sample: the WindLevels used (pressure altitudes, temperatures filled)
+    #: inHg used to turn the FB levels through 12,000 ft MSL into pressure altitudes (F-101), per
+    #: sample; NaN where none was given (the levels are then taken as pressure altitudes)
+    altimeter: np.ndarray
+
+
+@dataclass(frozen=True)
 class RoutePlan:
     """A planned route: the core's :class:`~fuelplan.Plan` (altitudes are pressure altitudes
-    here), the legs, the forecast levels used at each point, the fuel, and notes saying what
-    was assumed."""
+    here), the legs, the weather samples along them, the fuel, and notes saying what was
+    assumed."""
 
     route: Route
     legs: tuple[Leg, ...]
     plan: Plan
-    weather: tuple[tuple, ...]         #: per point: the WindLevels used (temperatures filled)
-    waypoint_distance: np.ndarray      #: nmi from the departure, per point
+    samples: WeatherSamples            #: the weather at each distance node (F-100)
+    waypoint_distance: np.ndarray      #: nmi from the departure, per route point
     fuel: FuelPlan
     bulletin: object
     notes: tuple[str, ...] = ()
+
+    @property
+    def weather(self) -> tuple[tuple, ...]:
+        """Per weather sample (``samples.distance``): the WindLevels used."""
+        return self.samples.levels
 
     @cached_property
     def navlog(self):
@@ -52,29 +80,115 @@ class RoutePlan:
         return self.navlog.to_dataframe()
 
 
-def _weather_rows(route: Route, bulletin, notes: list[str]):
+def distance_nodes(wp_dist, count: int) -> np.ndarray:
+    """Section 4.2's ``count`` distance nodes (nmi) for waypoints at ``wp_dist`` (nmi), from
+    the core (the same placement ``plan`` makes)."""
+    wp = np.asarray(wp_dist, dtype=np.float64).copy()
+    if count < len(wp):
+        raise FlightInputError(f"nodes.distance: {count} distance nodes, fewer than the {len(wp)} route points")
+    d = np.zeros(int(count))
+    status, message = _api.distance_nodes(wp, d)
+    check_status(status, message)
+    return d
+
+
+def _pressure_levels(levels, setting: float):
+    """The FB levels through 12,000 ft (ft MSL, F-40) as pressure altitudes for the altimeter
+    setting ``setting`` (inHg), by the core's altimeter relation (F-53); FIDELITY F-101."""
+    import dataclasses
+
+    msl = [i for i, lv in enumerate(levels) if not lv.is_pressure_altitude]
+    if not msl:
+        return tuple(levels)
+    hp = np.zeros(len(msl))
+    status, message = _api.field_pressure_altitude(
+        np.array([levels[i].altitude_ft for i in msl], dtype=np.float64), np.full(len(msl), float(setting)), hp)
+    check_status(status, message)
+    out = list(levels)
+    for i, h in zip(msl, hp):
+        out[i] = dataclasses.replace(levels[i], altitude_ft=float(h))
+    return tuple(out)
+
+
+def _altimeter_at(route: Route, d: float, total: float) -> float:
+    """The altimeter setting (inHg) used at route distance d (nmi): FIDELITY F-101."""
+    dep, arr = route.departure.altimeter, route.arrival.altimeter
+    if dep is not None and arr is not None:
+        f = d / total if total > 0 else 0.0
+        return (1.0 - f) * dep + f * arr
+    if dep is not None:
+        return dep
+    if arr is not None:
+        return arr
+    return float("nan")
+
+
+def weather_samples(route: Route, legs, wp_dist, bulletin, notes: list[str]) -> WeatherSamples:
+    """The weather at every distance node along the route's geodesics (FIDELITY F-100, F-101)."""
+    from .route import _geodesic
     from .winds import fill_temperatures
 
-    rows = []
-    for i, pt in enumerate(route.points):
+    Geodesic = _geodesic()
+    d = distance_nodes(wp_dist, int(route.distance_nodes))
+    lines = [Geodesic.WGS84.InverseLine(a.lat, a.lon, b.lat, b.lon) for a, b in zip(route.points[:-1], route.points[1:])]
+    total = float(wp_dist[-1])
+    names, lat, lon, leg_of, point_of, heading, rows, alt = [], [], [], [], [], [], [], []
+    estimated: dict[tuple, list[str]] = {}
+    for x in d:
+        hit = np.nonzero(np.isclose(wp_dist, x, rtol=0.0, atol=1e-6))[0]
+        i = int(min(np.searchsorted(wp_dist, x, side="right") - 1, len(legs) - 1))
+        if hit.size:
+            j = int(hit[0])
+            pt = route.points[j]
+            name, la, lo = pt.name, pt.lat, pt.lon
+        else:
+            j = -1
+            pos = lines[i].Position((x - wp_dist[i]) * NMI_M)
+            name, la, lo = f"{route.points[i].name}+{x - wp_dist[i]:.0f}", pos["lat2"], pos["lon2"]
         try:
-            levels = bulletin.profile(pt.lat, pt.lon, max_distance_nmi=route.max_station_distance,
-                                      when=route.departure_time)
-            levels = fill_temperatures(tuple(levels))
+            levels = bulletin.profile(la, lo, max_distance_nmi=route.max_station_distance, when=route.departure_time)
         except FlightInputError as exc:
-            raise FlightInputError(f"route[{i}] ({pt.name}): {exc}") from None
-        est = [lv.altitude_ft for lv in levels if lv.temperature_estimated]
+            where = f"route[{j}] ({name})" if j >= 0 else (
+                f"route leg {route.points[i].name}-{route.points[i + 1].name} at {x - wp_dist[i]:.1f} nmi from "
+                f"{route.points[i].name} ({la:.3f}, {lo:.3f})")
+            raise FlightInputError(f"{where}: {exc}") from None
+        setting = _altimeter_at(route, float(x), total)
+        if setting == setting:  # FIDELITY F-101: MSL levels to pressure altitudes
+            levels = _pressure_levels(tuple(levels), setting)
+        levels = fill_temperatures(tuple(levels))
+        est = tuple(lv for lv in levels if lv.temperature_estimated)
         if est:
-            notes.append(f"{pt.name}: temperature at {', '.join(f'{a:.0f}' for a in est)} ft not forecast; "
-                         "estimated from the nearest levels (docs/fidelity.md F-44)")
-        rows.append(tuple(levels))
-    return tuple(rows)
+            key = tuple(f"{lv.altitude_ft:.0f}" for lv in est)
+            estimated.setdefault(key, []).append(name)
+        names.append(name); lat.append(la); lon.append(lo); leg_of.append(i); point_of.append(j)
+        heading.append(legs[i].true_course); rows.append(levels); alt.append(setting)
+    dep, arr = route.departure.altimeter, route.arrival.altimeter
+    if dep is None and arr is None:
+        notes.append("FB levels through 12,000 ft are ft MSL (F-40); no altimeter setting given, so they are "
+                     "taken as pressure altitudes (docs/fidelity.md F-101)")
+    else:
+        rule = (f"{dep:.2f} inHg at the departure to {arr:.2f} inHg at the arrival, linear in distance"
+                if dep is not None and arr is not None else
+                f"the {'departure' if dep is not None else 'arrival'}'s {dep if dep is not None else arr:.2f} inHg")
+        notes.append(f"FB levels through 12,000 ft (ft MSL, F-40) converted to pressure altitudes with the altimeter "
+                     f"setting {rule} (docs/fidelity.md F-101)")
+    for key, where in estimated.items():
+        at = ", ".join(where) if len(where) <= 4 else f"{len(where)} of {len(d)} weather points ({where[0]} .. {where[-1]})"
+        notes.append(f"temperature at {', '.join(key)} ft not forecast at {at}; estimated from the nearest levels "
+                     "(docs/fidelity.md F-44)")
+    f64 = np.float64
+    return WeatherSamples(distance=readonly(d), names=tuple(names), lat=readonly(np.array(lat, dtype=f64)),
+                          lon=readonly(np.array(lon, dtype=f64)), leg=readonly(np.array(leg_of)),
+                          point=readonly(np.array(point_of)), heading=readonly(np.array(heading, dtype=f64)),
+                          levels=tuple(rows), altimeter=readonly(np.array(alt, dtype=f64)))
 
 
-def _core_inputs(route: Route, wp_dist, headings, weather, landing_weight: float) -> dict:
+def _core_inputs(route: Route, samples: WeatherSamples, landing_weight: float) -> dict:
     """What the core's planners take for a route in the physical mode: the carrier Flight
-    (title, aircraft, scalars), the options array (mode 3), the node lists, the waypoints'
-    true courses and forecast rows, and the leg limits (bands, hemispheric remainders)."""
+    (title, aircraft, scalars), the options array (mode 3), the node lists, and, as the core's
+    waypoints, the weather samples (F-100: one at each distance node, so the core's Section 4.2
+    insertion adds none) with their true courses, forecast rows and leg limits (bands,
+    hemispheric remainders)."""
     from .flight import Flight, Waypoint, Weather, _options
 
     f64 = np.float64
@@ -85,39 +199,45 @@ def _core_inputs(route: Route, wp_dist, headings, weather, landing_weight: float
     p = int(route.distance_nodes)
     if p < len(route.points):
         raise FlightInputError(f"nodes.distance: {p} distance nodes, fewer than the {len(route.points)} route points")
+    weather = samples.levels
     wx = [lv for levels in weather for lv in levels]
-    legs_mc = [leg.magnetic_course for leg in route.legs()]
-    legs_mc.append(legs_mc[-1])
+    legs = route.legs()
     ceiling = route.service_ceiling if route.service_ceiling is not None else float(alt[-1])
     dep, arr = route.departure, route.arrival
-    # The carrier's mode is "report" (Flight knows no other); the options array says physical.
-    shell = Flight(title=route.title[:25], aircraft=route.aircraft, mode="report", service_ceiling=ceiling,
+    # FIDELITY F-102: the carrier Flight is in the physical mode, as the options array says.
+    shell = Flight(title=route.title[:25], aircraft=route.aircraft, mode="physical", service_ceiling=ceiling,
                    departure_altitude=dep.pressure_altitude, departure_velocity=dep.velocity,
                    arrival_altitude=arr.pressure_altitude, arrival_velocity=arr.velocity,
                    landing_weight=landing_weight, altitude_nodes=tuple(alt),
                    velocity_nodes=route.velocity_nodes, distance_nodes=p,
                    climb_gradient=route.climb_gradient, two_percent=route.two_percent,
-                   waypoints=tuple(Waypoint(float(d), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
-                                   for d, h in zip(wp_dist, headings)))
+                   waypoints=tuple(Waypoint(float(x), float(h), 0.0, (Weather(0.0, 0.0, 0.0, 59.0),))
+                                   for x, h in zip(samples.distance, samples.heading)))
+    # Each sample's band and hemispheric remainder: its route point's where it is one (the
+    # arrival has none), else its leg's (the band of the point the leg leaves).
+    owner = [int(j) if j >= 0 else int(i) for i, j in zip(samples.leg, samples.point)]
+    mc = [legs[int(i)].magnetic_course for i in samples.leg]
     return {
         "flight": shell,
-        "opt": _options(shell, mode=MODE_PHYSICAL, altitude_given=1, velocity_given=int(vel_given)),
-        "alt": alt, "vel": vel, "wp_dist": np.asarray(wp_dist, dtype=f64),
-        "wp_heading": np.asarray(headings, dtype=f64), "wp_variation": np.zeros(len(wp_dist)),
+        "opt": _options(shell, altitude_given=1, velocity_given=int(vel_given)),
+        "alt": alt, "vel": vel, "wp_dist": np.asarray(samples.distance, dtype=f64).copy(),
+        "wp_heading": np.asarray(samples.heading, dtype=f64).copy(), "wp_variation": np.zeros(len(samples.distance)),
         "wx_count": np.array([len(levels) for levels in weather], dtype=np.int32),
         "wx_alt": np.array([lv.altitude_ft for lv in wx], dtype=f64),
         "wx_dir": np.array([lv.direction_deg for lv in wx], dtype=f64),
         "wx_speed": np.array([lv.speed_kt for lv in wx], dtype=f64),
         "wx_temp": np.array([lv.temperature_c for lv in wx], dtype=f64),
-        "lo": np.array([pt.min_altitude if pt.min_altitude is not None else -1e300 for pt in route.points], dtype=f64),
-        "hi": np.array([pt.max_altitude if pt.max_altitude is not None else 1e300 for pt in route.points], dtype=f64),
-        "offset": np.array([level_offset(mc, route.hemispheric) if route.hemispheric else -1.0 for mc in legs_mc],
+        "lo": np.array([route.points[j].min_altitude if route.points[j].min_altitude is not None else -1e300
+                        for j in owner], dtype=f64),
+        "hi": np.array([route.points[j].max_altitude if route.points[j].max_altitude is not None else 1e300
+                        for j in owner], dtype=f64),
+        "offset": np.array([level_offset(c, route.hemispheric) if route.hemispheric else -1.0 for c in mc],
                            dtype=f64),
     }
 
 
-def _core_plan(route: Route, wp_dist, headings, weather, landing_weight: float) -> Plan:
-    x = _core_inputs(route, wp_dist, headings, weather, landing_weight)
+def _core_plan(route: Route, samples: WeatherSamples, landing_weight: float) -> Plan:
+    x = _core_inputs(route, samples, landing_weight)
     shell, alt, vel = x["flight"], x["alt"], x["vel"]
     f64 = np.float64
     m, n, p = len(alt), len(vel), int(route.distance_nodes)
@@ -180,8 +300,7 @@ def plan_route(route: Route) -> RoutePlan:
         notes.append(f"magnetic variation from the World Magnetic Model {wmm_model()}"
                      + (f" at {route.departure_time:%Y-%m-%d}" if route.departure_time else " at its epoch"))
     wp_dist = np.concatenate([[0.0], np.cumsum([leg.distance_nmi for leg in legs])])
-    headings = [leg.true_course for leg in legs] + [legs[-1].true_course]
-    weather = _weather_rows(route, bulletin, notes)
+    samples = weather_samples(route, legs, wp_dist, bulletin, notes)
     cap = fuel_capacity(route.aircraft_name)
     ac = route.aircraft
     taxi = route.taxi_fuel
@@ -213,7 +332,7 @@ def plan_route(route: Route) -> RoutePlan:
 
     if route.landing_weight is not None:
         landing = route.landing_weight
-        plan = _core_plan(route, wp_dist, headings, weather, landing)
+        plan = _core_plan(route, samples, landing)
         trip = float(np.sum(plan.segment_burn))
         reserve, rule, alternate, arule = reserve_and_alternate(plan, landing)
         fob = taxi + trip + reserve + alternate
@@ -230,7 +349,7 @@ def plan_route(route: Route) -> RoutePlan:
         # weight only weakly, so a few steps converge).
         landing = takeoff - 0.1 * fob
         for _ in range(20):
-            plan = _core_plan(route, wp_dist, headings, weather, landing)
+            plan = _core_plan(route, samples, landing)
             gap = takeoff - plan.departure_weight
             if abs(gap) < 1e-6:
                 break
@@ -249,7 +368,7 @@ def plan_route(route: Route) -> RoutePlan:
                     landing_weight=ramp - taxi - trip, zero_fuel_weight=zfw, mtow=ac["MTOW"], given=given)
     if cap is None:
         notes.append("the aircraft file gives no usable fuel capacity: not checked")
-    return RoutePlan(route=route, legs=legs, plan=plan, weather=weather, waypoint_distance=readonly(wp_dist),
+    return RoutePlan(route=route, legs=legs, plan=plan, samples=samples, waypoint_distance=readonly(wp_dist),
                      fuel=fuel, bulletin=bulletin, notes=tuple(notes))
 
 

@@ -233,6 +233,9 @@ def plan_restricted_move(flight: Flight, plane: tuple[int, int] = PLANE, constra
     ``constrained`` applies Section 4.3's constraints (maximum fuel flow, smoothness, the
     flight's climb gradient); ``ridge`` overrides the aircraft's ``[ridge]`` constants (the
     core's array, :data:`RIDGE_NAMES` order). The flight's node counts are not used."""
+    from .flight import _report_form
+
+    _report_form(flight)
     try:
         nk, np_ = (int(x) for x in plane)
     except (TypeError, ValueError):
