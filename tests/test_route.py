@@ -733,3 +733,34 @@ def test_the_route_plans_flight_carries_the_physical_mode(planned, capsys):
     assert 'mode = "physical"' in text
     with pytest.raises(FlightInputError, match=r"mode: .*route files.*line \d+"):
         fuelplan.flightfile.parse_flight(text, "f.toml")
+
+
+def test_csv_and_dataframe_are_the_json_legs(capsys):
+    """`plan ROUTE --csv` and `RoutePlan.to_dataframe()` hold the same legs as `--json`, key by
+    key and value by value (floats are written in full, so they read back exactly)."""
+    import csv
+    import io
+
+    from fuelplan.navlog import LEG_KEYS
+
+    assert main(["plan", str(ROUTE), "--json"]) == 0
+    legs = json.loads(capsys.readouterr().out)["legs"]
+    assert main(["plan", str(ROUTE), "--csv"]) == 0
+    rows = list(csv.DictReader(io.StringIO(capsys.readouterr().out)))
+    assert len(rows) == len(legs) > 0 and list(rows[0]) == list(LEG_KEYS)
+    text_keys = {"from", "to", "phase", "event", "eta"}
+    for row, leg in zip(rows, legs):
+        assert set(leg) == set(LEG_KEYS)
+        for key in LEG_KEYS:
+            if key in text_keys:
+                assert row[key] == ("" if leg[key] is None else leg[key]), key
+            else:
+                assert float(row[key]) == leg[key], key
+    df = plan_route(load_route(ROUTE)).to_dataframe()
+    assert list(df.columns) == list(LEG_KEYS) and len(df) == len(legs)
+    for rec, leg in zip(df.to_dict("records"), legs):
+        for key in LEG_KEYS:
+            assert rec[key] == leg[key] or (rec[key] is None and leg[key] is None), key
+    # the totals are the sums of the rows in every form
+    js_fuel = math.fsum(leg["fuel_lb"] for leg in legs)
+    assert math.fsum(float(r["fuel_lb"]) for r in rows) == js_fuel == math.fsum(df["fuel_lb"])
