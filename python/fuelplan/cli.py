@@ -101,10 +101,7 @@ def _cmd_plan(args) -> int:
         from .section7 import ridge_missing
 
         missing = ridge_missing(flight.aircraft)
-    if missing:
-        if args.plane is not None:
-            raise FuelplanError(f"--plane: {missing}")
-    elif args.method == "restricted-move":
+    if args.method == "restricted-move" and not missing:
         status = _plan_restricted_move(args, flight, plot)
         if tail:
             print(f"fuelplan: {tail.note}", file=sys.stderr)

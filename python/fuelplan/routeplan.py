@@ -44,7 +44,10 @@ class WeatherSamples:
     leg: np.ndarray               #: the index of the leg the sample lies on (the last leg for the arrival)
     point: np.ndarray             #: the route point's index where the sample is one, else -1
     heading: np.ndarray           #: the leg's true course, deg
-    levels: tuple[tuple, ...]     #: per sample: the WindLevels used (pressure altitudes, temperatures filled)
+    #: per sample: the WindLevels used, temperatures filled; ``altitude_ft`` is the pressure altitude
+    #: the core takes (converted from ft MSL where a setting was given, F-101), while
+    #: ``is_pressure_altitude`` still describes the FB level as printed
+    levels: tuple[tuple, ...]
     #: inHg used to turn the FB levels through 12,000 ft MSL into pressure altitudes (F-101), per
     #: sample; NaN where none was given (the levels are then taken as pressure altitudes)
     altimeter: np.ndarray
