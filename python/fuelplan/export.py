@@ -124,7 +124,9 @@ def method_comparison_json(cmp: MethodComparison) -> dict:
             "rows": [{"name": r.name, "fuel": r.fuel, "forward_fuel": r.forward, "time": r.time,
                       "burn_evaluations": r.evaluations, "structure": r.structure, "note": r.note,
                       "distance": arr(r.distance), "density_altitude": arr(r.altitude), "tas": arr(r.tas)}
-                     for r in cmp.rows]}
+                     for r in cmp.rows],
+            # what Section 7 lacks when its rows could not be computed (null when they were)
+            "section7_missing": cmp.missing or None}
 
 
 def ridge_toml(fit: RidgeFit, source: str = "") -> str:
@@ -266,7 +268,8 @@ def navlog_json(route_plan: RoutePlan) -> dict:
     rp = route_plan
     log = rp.navlog
     return {
-        "title": log.title, "mode": "physical", "aircraft": rp.route.aircraft.name,
+        # FIDELITY F-102: the mode the core planned, as the plan's Flight carries it
+        "title": log.title, "mode": rp.plan.flight.mode, "aircraft": rp.route.aircraft.name,
         "weather": str(rp.route.weather.name),
         "departure_time": rp.route.departure_time.isoformat() if rp.route.departure_time else None,
         "units": {"distance": "nmi", "course": "deg (true; magnetic = true + variation, variation west-positive)",
@@ -279,6 +282,12 @@ def navlog_json(route_plan: RoutePlan) -> dict:
         "route": [{"name": leg.start.name, "to": leg.end.name, "distance_nmi": leg.distance_nmi,
                    "true_course": leg.true_course, "variation": leg.variation,
                    "magnetic_course": leg.magnetic_course} for leg in rp.legs],
+        # where the weather was taken (F-100: one sample at each distance node) and the altimeter
+        # setting that turned its levels through 12,000 ft MSL into pressure altitudes (F-101)
+        "weather_samples": [{"name": n, "distance_nmi": float(d), "lat": float(la), "lon": float(lo),
+                             "altimeter_inhg": None if a != a else float(a)}
+                            for n, d, la, lo, a in zip(rp.samples.names, rp.samples.distance, rp.samples.lat,
+                                                       rp.samples.lon, rp.samples.altimeter)],
         "notes": list(rp.notes),
     }
 
