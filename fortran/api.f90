@@ -35,6 +35,7 @@ module fuelplan_api
   public :: procedure_columns, procedure_results, procedure_speeds, procedure_climb, procedure_climb_optimize, &
     procedure_climb_optimum, procedure_descent, procedure_descent_optimize, procedure_descent_optimum, &
     procedure_cruise, procedure_cruise_optimum, procedure_cruise_dp
+  public :: energy_state, energy_state_size, energy_state_name  ! issue 10 (block at the end)
 
   ! Issue 17 (the physical mode): the block at the end of this file.
   public :: physical_air, physical_route_weather, airspeeds, field_pressure_altitude, isa_temperature, &
@@ -1011,4 +1012,57 @@ contains
     end if
     call insert_distance_nodes(wp_dist, d, wp_before, is_wp)
   end subroutine distance_nodes
+  ! ---- Issue 10: the energy-state optimum (fp_energy_state), one block. ----
+
+  !> Sizes of the energy state: kind 1 the summary, 2 the schedule columns, 3 the inputs.
+  integer function energy_state_size(kind)
+    use fp_energy_state, only: NSUMMARY, NCOL, NEOPT
+    integer, intent(in) :: kind
+    select case (kind)
+    case (1)
+      energy_state_size = NSUMMARY
+    case (2)
+      energy_state_size = NCOL
+    case default
+      energy_state_size = NEOPT
+    end select
+  end function energy_state_size
+
+  !> The name of entry idx of the summary (kind 1), the schedule columns (2) or the inputs (3).
+  subroutine energy_state_name(kind, idx, name)
+    use fp_energy_state, only: summary_name, column_name, input_name
+    integer, intent(in) :: kind, idx
+    character(len=32), intent(out) :: name
+    select case (kind)
+    case (1)
+      name = summary_name(idx)
+    case (2)
+      name = column_name(idx)
+    case default
+      name = input_name(idx)
+    end select
+  end subroutine energy_state_name
+
+  !> AIAA 75-1124 eqs. (9)-(24): the energy-state optimum (fp_energy_state) for the inputs
+  !> opt(energy_state_size(3)) named by energy_state_name(3, .); out summary(energy_state_size(1))
+  !> and the climb and descent schedules (energy_state_size(2), n), n >= 3, in flight order.
+  subroutine energy_state(engine, ac, opt, summary, climb, descent, status, message)
+    use fp_energy_state, only: es_problem, build_energy_state, solve_energy_state, NSUMMARY, NCOL, NEOPT
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), opt(:)
+    real(dp), intent(inout) :: summary(:), climb(:, :), descent(:, :)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    type(es_problem) :: pb
+    real(dp) :: e_dep, e_arr, range_ft, s(NSUMMARY)
+    if (size(opt) /= NEOPT .or. size(summary) /= NSUMMARY .or. size(climb, 1) /= NCOL &
+        .or. any(shape(descent) /= shape(climb)) .or. size(climb, 2) < 3) then
+      call set_error(status, message, FP_ERR_SIZE, 'energy_state: inputs, summary or schedules of the wrong shape')
+      return
+    end if
+    call build_energy_state(engine, ac, opt, pb, e_dep, e_arr, range_ft, status, message)
+    if (status /= FP_OK) return
+    call solve_energy_state(pb, e_dep, e_arr, range_ft, s, climb, descent, status, message)
+    summary = s
+  end subroutine energy_state
 end module fuelplan_api

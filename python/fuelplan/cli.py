@@ -1,5 +1,5 @@
 """The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``,
-``compare-methods``, ``fit-ridge``, ``winds``, ``log``, ``review``, ``adapt``.
+``compare-methods``, ``fit-ridge``, ``winds``, ``log``, ``review``, ``adapt``, ``energy-state``.
 
 Every command is a ``_cmd_*`` function here and a parser in :func:`build_parser`; it calls the
 model (flight.py, section7.py, ...), then prints through report.py (text) or export.py
@@ -520,6 +520,59 @@ def _cmd_procedures(args) -> int:
     return 0
 
 
+def _cmd_energy_state(args) -> int:
+    from . import export, report
+    from .energy_state import flight_has_wind, sigma_to_cost_index, solve_flight
+    from .flightfile import load_flight_file
+
+    plot = _plot_file(args)
+    flight = load_flight_file(args.flight).flight
+    ci = sigma_to_cost_index(args.sigma) if args.sigma is not None else args.cost_index
+    result = solve_flight(flight, cost_index=ci, weight=args.weight, gradient_cap=args.climb_energy_gradient)
+    windy = flight_has_wind(flight)
+    if args.json:
+        print(json.dumps(export.energy_state_json(result, winds_ignored=windy), indent=1))
+    else:
+        print(report.energy_state_report(result, title=flight.title, winds_ignored=windy), end="")
+    if plot:
+        from .plots import plot_energy_state
+
+        sys.stdout.flush()
+        plot_energy_state(result, plot)
+    return 0
+
+
+def _nonnegative(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not value >= 0.0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be a number >= 0")
+    return value
+
+
+def _add_energy_state_parser(sub) -> None:
+    p = sub.add_parser("energy-state", help="the energy-state optimum of AIAA 75-1124 (calm air, standard day)",
+                       description="Erzberger, Barman and McLean's energy-state optimum for the flight's end "
+                       "points, range, ceiling and aircraft: a climb, a cruise at E_max and a descent, in "
+                       "calm air and the standard atmosphere (the flight's winds are ignored).")
+    p.add_argument("flight", help="the flight file")
+    ci = p.add_mutually_exclusive_group()
+    ci.add_argument("--cost-index", type=_nonnegative, default=0.0, metavar="CI",
+                    help="cost of time in lb of fuel per hour (default 0: minimum fuel)")
+    ci.add_argument("--sigma", type=float, metavar="S",
+                    help="eq. (4)'s sigma, 1 minimum fuel to 0 minimum time (CI = 2204.6 lb/h x (1 - S)/S)")
+    p.add_argument("--weight", type=_nonnegative, metavar="LB",
+                   help="one fixed weight, lb (default: each segment at its mean weight)")
+    p.add_argument("--climb-energy-gradient", type=_nonnegative, default=0.0, metavar="G",
+                   help="largest climb energy gradient dE/dx, ft/ft (default 0: none)")
+    p.add_argument("--json", action="store_true", help="print the result as JSON (lb, min, ft, kt, nmi)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="draw V(E), h(E) and the power to FILE (.png or .svg; needs fuelplan[plot])")
+    p.set_defaults(func=_cmd_energy_state)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuelplan",
@@ -685,6 +738,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "speed_kt, temperature_c (C, null where none)}")
     p.set_defaults(func=_cmd_winds)
     _add_logbook_parsers(sub)
+    _add_energy_state_parser(sub)  # issue 10
     return parser
 
 

@@ -6,8 +6,10 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 
 from .compare_aircraft import path_speeds
+from .energy_state import EnergyState
 from .flight import Plan
 from .navlog import LEG_KEYS
 from .review import Review, nmi_per_lb
@@ -257,6 +259,18 @@ def procedures_json(kind: str, cases: list) -> list[dict]:
             out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "range_m": round(c.range_m, 1),
                         "time_s": round(c.time_s, 3), "optimal_range_m": round(c.optimal_range_m, 1),
                         "optimal_time_s": round(c.optimal_time_s, 3)})
+
+
+def energy_state_json(result: EnergyState, *, winds_ignored: bool = False) -> dict:
+    """The JSON of ``fuelplan energy-state --json``."""
+    out = {"fuel_lb": result.fuel_lb, "time_min": result.time_min, "e_max_ft": result.e_max_ft,
+           "cruise_altitude_ft": result.cruise_altitude_ft, "cruise_tas_kt": result.cruise_tas_kt,
+           "climb_nmi": result.climb_nmi, "cruise_nmi": result.cruise_nmi, "descent_nmi": result.descent_nmi,
+           "cost_index_lb_per_h": None if math.isinf(result.cost_index) else result.cost_index,
+           "sigma": result.sigma, "weight_lb": list(result.weight_lb), "winds_ignored": winds_ignored,
+           "summary": result.summary}
+    for seg in ("climb", "descent"):
+        out[seg] = {k: [float(x) for x in a] for k, a in getattr(result, seg).items()}
     return out
 
 

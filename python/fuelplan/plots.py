@@ -14,12 +14,13 @@ from pathlib import Path
 import numpy as np
 
 from ._extras import require
+from .energy_state import EnergyState
 from .errors import FlightInputError
 from .flight import Plan
 from .review import Review
 from .section7 import MethodComparison, read_handbook
 
-__all__ = ["plot_plan", "fuel_map", "plot_profiles", "plot_review", "plot_procedures"]
+__all__ = ["plot_plan", "fuel_map", "plot_profiles", "plot_review", "plot_procedures", "plot_energy_state"]
 
 
 def _pyplot():
@@ -241,3 +242,26 @@ def plot_procedures(kind: str, cases: list, path) -> None:
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+def plot_energy_state(result: EnergyState, path) -> Path:
+    """V(E), h(E) and the power against E for the climb and the descent, to path (.png/.svg)."""
+    path = Path(path)
+    _check_suffix(path)
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
+    for seg, style in (("climb", "-"), ("descent", "--")):
+        c = getattr(result, seg)
+        axes[0].plot(c["tas_kt"], c["energy_ft"], style, label=seg)
+        axes[1].plot(c["altitude_ft"], c["energy_ft"], style, label=seg)
+        axes[2].plot(c["power_hp"], c["energy_ft"], style, label=seg)
+    for ax, xl in zip(axes, ("true airspeed V (kt)", "altitude h (ft)", "thrust power (hp)")):
+        ax.set_xlabel(xl)
+        ax.set_ylabel("energy E = h + V^2/2g (ft)")
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.suptitle(f"Energy-state schedules: fuel {result.fuel_lb:.1f} lb, {result.time_min:.1f} min, "
+                 f"E_max {result.e_max_ft:.0f} ft")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path

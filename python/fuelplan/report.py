@@ -10,9 +10,12 @@ token by token.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .compare_aircraft import path_speeds
+from .energy_state import EnergyState
 from .flight import Flight, Plan, UpdatedPath
 from .review import Review, nmi_per_lb
 from .routeplan import RoutePlan
@@ -370,6 +373,37 @@ def procedures_report(kind: str, cases: list) -> str:
             lines.append(f"  {c.weight_kn:4.0f} {c.cas_kt:10.2f} {c.range_m:9.1f} {c.time_s:8.2f} |"
                          f" {c.optimal_range_m:11.1f} {c.optimal_time_s:8.2f} |"
                          f" {c.range_m - c.optimal_range_m:8.1f} {c.time_s - c.optimal_time_s:8.2f}")
+
+
+def energy_state_report(result: EnergyState, *, title: str = "", winds_ignored: bool = False, rows: int = 11) -> str:
+    """The text of ``fuelplan energy-state``: the totals, then the schedules V(E), h(E), power."""
+    s = result.summary
+    ci = "infinite (minimum time)" if math.isinf(result.cost_index) else f"{result.cost_index:.1f} lb/h"
+    wu, wc, wd = result.weight_lb
+    lines = [f"ENERGY-STATE OPTIMUM (AIAA 75-1124) {title}".rstrip(),
+             f"  cost index {ci} (sigma = {result.sigma:.4f}); calm air, standard atmosphere",
+             f"  weights held at {wu:.1f} lb (climb), {wc:.1f} lb (cruise), {wd:.1f} lb (descent)"]
+    if winds_ignored:
+        lines.append("  note: the flight has winds; the energy state ignores them (calm air)")
+    lines += [
+        f"  fuel {result.fuel_lb:.1f} lb, time {result.time_min:.2f} min",
+        f"  E_max {result.e_max_ft:.0f} ft (least-lambda energy E* {s['e_star_ft']:.0f} ft); "
+        f"lambda {s['lambda_lb_nmi']:.4f} lb/nmi",
+        f"  cruise at {result.cruise_altitude_ft:.0f} ft, {result.cruise_tas_kt:.1f} kt TAS, "
+        f"{s['cruise_wf_lbh']:.1f} lb/h, for {result.cruise_nmi:.1f} nmi",
+        f"  climb   {result.climb_nmi:7.1f} nmi {s['climb_time_s'] / 60:7.2f} min {s['climb_fuel_lb']:7.1f} lb",
+        f"  cruise  {result.cruise_nmi:7.1f} nmi {s['cruise_time_s'] / 60:7.2f} min {s['cruise_fuel_lb']:7.1f} lb",
+        f"  descent {result.descent_nmi:7.1f} nmi {s['descent_time_s'] / 60:7.2f} min {s['descent_fuel_lb']:7.1f} lb",
+    ]
+    for seg in ("climb", "descent"):
+        c = getattr(result, seg)
+        lines.append(f"  {seg} schedule:")
+        lines.append("     E (ft)     h (ft)  V (kt)  thrust (lb)  power (hp)  flow (lb/h)  throttle  x (nmi)")
+        n = len(c["energy_ft"])
+        for k in np.unique(np.linspace(0, n - 1, rows).round().astype(int)):
+            lines.append(f"  {c['energy_ft'][k]:9.0f} {c['altitude_ft'][k]:10.0f} {c['tas_kt'][k]:7.1f} "
+                         f"{c['thrust_lb'][k]:12.1f} {c['power_hp'][k]:11.1f} {c['fuel_flow_lbh'][k]:12.1f} "
+                         f"{c['throttle'][k]:9.2f} {c['distance_nmi'][k]:8.1f}")
     return "\n".join(lines) + "\n"
 
 
