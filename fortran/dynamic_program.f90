@@ -12,13 +12,16 @@ module fp_dynamic_program
   use fp_fuel_burn, only: max_fuel_flow, idle_fuel_flow, burn_from_thrust, polar_jet_thrust
   use fp_problem, only: problem, i8, NCUT, CUT_UNREACHABLE, CUT_DESCENT, CUT_DECELERATION, &
     CUT_GRADIENT, CUT_GROUND_SPEED, CUT_MAX_FLOW, CUT_MAX_THRUST, CUT_ENVELOPE, climb_allowed, evaluate_move, &
-    move_forbidden
+    move_forbidden, move_objective
   implicit none
   private
 
   !> IOP = OH*100 + OV and IFLAG = ALT*10 + VEL (Appendix E.1.1).
   integer, parameter, public :: IOP_BASE = 100
   integer, parameter, public :: IFLAG_BASE = 10
+  !> With a cost index, the objective of a forbidden move: far above any cost to go (CI x time
+  !> can pass the forbidden burn, so that cannot mark a forbidden objective).
+  real(dp), parameter, public :: OBJECTIVE_FORBIDDEN = 1.0e30_dp
 
   public :: pack_iop, pack_iflag, unpack_iop, step_1_last_segment, step_2_stage, step_3_backward, &
     run_dynamic_program, infeasibility_message
@@ -45,15 +48,27 @@ contains
     ov = mod(iop, IOP_BASE)
   end subroutine unpack_iop
 
+  !> A candidate's objective with a cost index: move_objective (fp_problem's, the one place the
+  !> objective is chosen) for an allowed move; a forbidden burn (pb%b_forbidden) is marked as
+  !> OBJECTIVE_FORBIDDEN, its time meaning nothing.
+  pure elemental real(dp) function objective_of(pb, b, t)
+    type(problem), intent(in) :: pb
+    real(dp), intent(in) :: b, t
+    objective_of = merge(move_objective(pb, b, t), OBJECTIVE_FORBIDDEN, b < pb%b_forbidden)
+  end function objective_of
+
 
   !> Step 1: from every (i,j,P-1) to the arrival (1,1,P): burn at the landing weight, no less
   !> than idle; OH = OV = 1, ALT = VEL = 1.
-  pure subroutine step_1_last_segment(pb, w, iop, iflag, evals, cuts)
+  !> With cost present (a cost index, issue 10) the cost to go, objective_of(b, t) summed, is
+  !> kept there beside the weights.
+  pure subroutine step_1_last_segment(pb, w, iop, iflag, evals, cuts, cost)
     type(problem), intent(in) :: pb
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
     integer(i8), intent(inout) :: evals
     integer, intent(inout) :: cuts(NCUT)
+    real(dp), intent(inout), optional :: cost(:, :, :)
     integer :: i, j, p, cut
     real(dp) :: b, t
     logical :: evaluated
@@ -68,6 +83,7 @@ contains
         if (evaluated) evals = evals + 1
         if (cut > 0) cuts(cut) = cuts(cut) + 1
         w(i, j, p - 1) = b + w(1, 1, p)
+        if (present(cost)) cost(i, j, p - 1) = objective_of(pb, b, t) + cost(1, 1, p)
         iop(i, j, p - 1) = pack_iop(1, 1)
         iflag(i, j, p - 1) = pack_iflag(1, 1)                     ! FIDELITY F-27
       end do
@@ -91,7 +107,12 @@ contains
   !> With lane_burn, lane_time, lane_gs present (shape M x N x M x N, or x 1 x 1 at k-1 = 1)
   !> the stage is not solved: they receive the optimised loop's burn, time and ground speed of
   !> every move (m,n,k) <- (i,j,k-1), for the check against the move model.
-  subroutine step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts, lane_burn, lane_time, lane_gs)
+  !> With cost present (a cost index, issue 10): the moves are chosen by the objective
+  !> b + CI t + cost(m,n,k) (fp_problem's move_objective), the cost to go kept in cost and the
+  !> weights still from the burns, W(i,j,k-1) = b + W(m,n,k) of the chosen move (FIDELITY
+  !> F-18); the 2% rule compares the burns (FIDELITY F-89).
+  subroutine step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts, lane_burn, lane_time, lane_gs, &
+      cost)
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
     real(dp), intent(inout) :: w(:, :, :)
@@ -101,6 +122,7 @@ contains
     logical, intent(in) :: diagnose
     integer, intent(inout) :: cuts(NCUT)
     real(dp), intent(out), optional :: lane_burn(:, :, :, :), lane_time(:, :, :, :), lane_gs(:, :, :, :)
+    real(dp), intent(inout), optional :: cost(:, :, :)
     integer :: i, j, m, ilast, jlast, nm, nn, fired, cutl(NCUT)
     integer(i8) :: nev
     real(dp) :: dist, h1, idle, a1, a2, k15
@@ -108,11 +130,11 @@ contains
     real(dp), allocatable :: e17(:, :), ffmax(:, :), xw2(:, :), rhobar(:, :), tbar(:, :)
     integer, allocatable :: mtops(:), altf(:, :), velf(:, :)
     real(dp), allocatable :: wok(:, :), altd(:, :), veld(:, :), desc(:, :)
-    real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
+    real(dp), allocatable :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:), tim(:, :), cref(:, :)
     integer, allocatable :: lst(:, :, :), pos(:, :, :), mdesc(:)
-    real(dp) :: wmin
+    real(dp) :: wmin, tc, forb
     integer :: t, n, c, mwmin, nwmin
-    logical :: turboprop, wind_triangle, polar
+    logical :: turboprop, wind_triangle, polar, timed
 
     nm = pb%m
     nn = pb%n
@@ -125,6 +147,17 @@ contains
     turboprop = pb%engine == ENGINE_TURBOPROP
     wind_triangle = pb%wind_triangle
     polar = pb%engine == ENGINE_POLAR_JET
+    ! Issue 10: the candidates are b + cref(m,n), and with a cost index b + tc t + cref(m,n),
+    ! the objective of fp_problem's move_objective plus the cost to go: cref = W(:,:,k) for
+    ! fuel alone (the report's 2d, unchanged), cref = cost(:,:,k) and tc = CI/3600 with a cost
+    ! index; forb is a forbidden move's objective (the forbidden burn, or OBJECTIVE_FORBIDDEN).
+    timed = present(cost)
+    tc = 0.0_dp
+    forb = pb%b_forbidden
+    if (timed) then
+      tc = pb%time_cost
+      forb = OBJECTIVE_FORBIDDEN
+    end if
     dist = (pb%d(k) - pb%d(k - 1)) * FT_PER_NMI
     idle = idle_fuel_flow(pb%ac)
     k15 = pb%ac(15)
@@ -193,10 +226,16 @@ contains
     end do
     ! When no move of a state is allowed, every candidate is B_FORBIDDEN + W(m,n,k): the
     ! minimum is at the first (m outer, n inner) least W of the stage.
-    wmin = minval(w(:, :, k))
+    allocate (cref(nm, nn))
+    if (timed) then
+      cref = cost(:, :, k)
+    else
+      cref = w(:, :, k)
+    end if
+    wmin = minval(cref)
     mwmin = 0
     do m = 1, nm
-      n = findloc(w(m, :, k), wmin, dim=1)
+      n = findloc(cref(m, :), wmin, dim=1)
       if (n > 0) then
         mwmin = m
         nwmin = n
@@ -206,20 +245,20 @@ contains
 
     ! The states of a stage are independent: with an OpenMP build (meson -Dopenmp=true) they
     ! are shared out among the threads; the counts are sums, so the results are identical.
-    !$omp parallel default(shared) private(i, j, nev, fired, cutl, cand, burn, tmax, cmin, nevacc) &
+    !$omp parallel default(shared) private(i, j, nev, fired, cutl, cand, burn, tmax, cmin, nevacc, tim) &
     !$omp reduction(+:evals, n2pct, cuts)
-    allocate (cand(nm), burn(nm, nn), tmax(nm), cmin(nn), nevacc(nm))
+    allocate (cand(nm), burn(nm, nn), tmax(nm), cmin(nn), nevacc(nm), tim(nm, nn))
     !$omp do collapse(2) schedule(dynamic, 4)
     do j = 1, jlast
       do i = 1, ilast
-        call solve_state(i, j, cand, burn, tmax, cmin, nevacc, nev, fired, cutl)
+        call solve_state(i, j, cand, burn, tmax, cmin, nevacc, tim, nev, fired, cutl)
         evals = evals + nev
         n2pct = n2pct + fired
         cuts = cuts + cutl
       end do
     end do
     !$omp end do
-    deallocate (cand, burn, tmax, cmin, nevacc)
+    deallocate (cand, burn, tmax, cmin, nevacc, tim)
     !$omp end parallel
 
   contains
@@ -257,14 +296,14 @@ contains
     end subroutine every_lane
 
     !> Step 2a-2e for the state (i,j,k-1); cand, burn, tmax, cmin, nevacc are work arrays.
-    subroutine solve_state(i, j, cand, burn, tmax, cmin, nevacc, nev, fired, cutl)
+    subroutine solve_state(i, j, cand, burn, tmax, cmin, nevacc, tim, nev, fired, cutl)
       integer, intent(in) :: i, j
-      real(dp), intent(out) :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
+      real(dp), intent(out) :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:), tim(:, :)
       integer(i8), intent(out) :: nev
       integer, intent(out) :: fired
       integer, intent(out) :: cutl(NCUT)
       integer :: oh, ov, alt, vel, mtop  ! OH, OV, ALT, VEL of step 2e
-      real(dp) :: h1, v1, best, bbest, bconst
+      real(dp) :: h1, v1, best, bbest, bconst, tconst
       logical :: found
       fired = 0
       cutl = 0
@@ -273,28 +312,40 @@ contains
       mtop = mtops(i)
       found = .false.
       if (.not. diagnose) call sparse_best(i, j, found, best, oh, ov, bbest, nev)
+      tconst = 0.0_dp
       if (found) then
-        bconst = move_value(i, j, i, j)
+        bconst = move_value(i, j, i, j, tconst)
       else if (.not. diagnose .and. bbest >= pb%b_forbidden) then
         ! no move allowed at all: the state cannot reach the arrival (2a(5) for its predecessors)
-        best = pb%b_forbidden + wmin
+        best = forb + wmin
         oh = mwmin
         ov = nwmin
+        bbest = pb%b_forbidden
         bconst = pb%b_forbidden
       else
-        call full_best(i, j, cand, burn, tmax, cmin, nevacc, nev, cutl, best, oh, ov)
+        call full_best(i, j, cand, burn, tmax, cmin, nevacc, tim, nev, cutl, best, oh, ov)
         bbest = burn(oh, ov)
         bconst = burn(i, j)
+        if (timed) tconst = tim(i, j)
       end if
       ! 2d: keep the constant altitude/velocity move when the best burn differs from its
-      ! burn by less than 2% (FIDELITY F-17).
+      ! burn by less than 2% (FIDELITY F-17; with a cost index still the burns, F-89).
       if ((oh /= i .or. ov /= j) .and. bconst < pb%b_forbidden .and. bbest < pb%b_forbidden) then
         if (abs(bbest - bconst) < pb%two_percent * bconst) then
           oh = i
           ov = j
-          best = bconst + w(i, j, k)
+          bbest = bconst
+          if (timed) then
+            best = objective_of(pb, bconst, tconst) + cost(i, j, k)
+          else
+            best = bconst + w(i, j, k)
+          end if
           fired = 1
         end if
+      end if
+      if (timed) then
+        cost(i, j, k - 1) = best
+        best = bbest + w(oh, ov, k)   ! the weight: the burn of the chosen move (F-18)
       end if
       w(i, j, k - 1) = best
       iop(i, j, k - 1) = pack_iop(oh, ov)
@@ -307,9 +358,10 @@ contains
     end subroutine solve_state
 
     !> The burn of the move (i,j,k-1) -> (m,n,k), B_FORBIDDEN when 2a forbids it.
-    real(dp) function move_value(i, j, m, n) result(b)
+    real(dp) function move_value(i, j, m, n, t) result(b)
       integer, intent(in) :: i, j, m, n
-      real(dp) :: h1, v1, v2, vbar, vt, vt3, inv_vt, gs, t, dke, wmn
+      real(dp), intent(out) :: t
+      real(dp) :: h1, v1, v2, vbar, vt, vt3, inv_vt, gs, dke, wmn
       logical :: counted, over
       h1 = pb%h(i, k - 1)
       v1 = pb%v(j, k - 1)
@@ -408,7 +460,8 @@ contains
             if (.not. (gs > 0.0_dp)) cycle
             nev = nev + 1
             if (b > ffmax(m, i) * tm .or. over) cycle                          ! 2a(1)
-            c = b + w(m, n, k)
+            c = b + cref(m, n)                                                 ! 2d
+            if (timed) c = b + tc * tm + cref(m, n)                            ! OBJECTIVE (move_objective)
             if (c < bestn) then
               bestn = c
               bbn = b
@@ -423,13 +476,13 @@ contains
           nb = n
         end if
       end do
-      found = best < pb%b_forbidden + wmin
+      found = best < forb + wmin
     end subroutine sparse_best
 
     !> Every move of (i,j,k-1) at once, vectorised over m; with diagnose, the cuts by reason.
-    subroutine full_best(i, j, cand, burn, tmax, cmin, nevacc, nev, cutl, best, mb, nb)
+    subroutine full_best(i, j, cand, burn, tmax, cmin, nevacc, tim, nev, cutl, best, mb, nb)
       integer, intent(in) :: i, j
-      real(dp), intent(out) :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:)
+      real(dp), intent(out) :: cand(:), burn(:, :), tmax(:), cmin(:), nevacc(:), tim(:, :)
       integer(i8), intent(out) :: nev
       integer, intent(inout) :: cutl(NCUT)
       real(dp), intent(out) :: best
@@ -462,11 +515,18 @@ contains
           nevacc(m) = nevacc(m) + okd
           okd = okd * merge(0.0_dp, 1.0_dp, burn(m, n) > tmax(m)) * (1.0_dp - overd(m))  ! 2a(1)
           burn(m, n) = merge(burn(m, n), pb%b_forbidden, okd > 0.5_dp)            ! 2b, 2c
-          cand(m) = burn(m, n) + w(m, n, k)                                       ! 2d
+          cand(m) = burn(m, n) + cref(m, n)                                       ! 2d
         end do
+        if (timed) then  ! OBJECTIVE (move_objective): b + CI t, a forbidden move at forb
+          do m = 1, mtop
+            tim(m, n) = slant(m, i) / (max(gsm(m), tiny(1.0_dp)) * FPS_PER_KT)   ! lane's t
+            cand(m) = merge(burn(m, n) + tc * tim(m, n), forb, burn(m, n) < pb%b_forbidden) + cref(m, n)
+          end do
+        end if
         do m = mtop + 1, nm
           burn(m, n) = pb%b_forbidden
-          cand(m) = pb%b_forbidden + w(m, n, k)
+          if (timed) tim(m, n) = 0.0_dp
+          cand(m) = forb + cref(m, n)
         end do
         ! The column's minimum (eight lanes at a time: minval's NaN care serialises it; the
         ! candidates are never NaN) and the first m that reaches it.
@@ -509,7 +569,12 @@ contains
       nb = 1
       do n = 1, nn
         if (cmin(n) == best) then
-          m = findloc(burn(:, n) + w(:, n, k), best, dim=1)
+          if (timed) then
+            m = findloc(merge(burn(:, n) + tc * tim(:, n), forb, burn(:, n) < pb%b_forbidden) + cref(:, n), best, &
+              dim=1)
+          else
+            m = findloc(burn(:, n) + cref(:, n), best, dim=1)
+          end if
           if (m < mb) then
             mb = m
             nb = n
@@ -522,7 +587,7 @@ contains
 
   !> Step 3: decrement the distance by one index and repeat step 2, from stage P-1 down to
   !> stage 2 (whose predecessor, stage 1, is the departure point (1,1,1) only).
-  subroutine step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts)
+  subroutine step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts, cost)
     type(problem), intent(in) :: pb
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
@@ -530,14 +595,20 @@ contains
     integer, intent(inout) :: n2pct
     logical, intent(in) :: diagnose
     integer, intent(inout) :: cuts(:, :)
+    real(dp), intent(inout), optional :: cost(:, :, :)
     integer :: k
     do k = pb%p - 1, 2, -1
-      call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1))
+      if (present(cost)) then
+        call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1), cost=cost)
+      else
+        call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1))
+      end if
     end do
   end subroutine step_3_backward
 
   !> Steps 1 to 3: backward from the arrival weight W(1,1,P) to W(1,1,1). With diagnose,
-  !> cuts(:,k) counts the moves forbidden from stage k, by reason.
+  !> cuts(:,k) counts the moves forbidden from stage k, by reason. With a cost index
+  !> (pb%time_cost > 0) the cost to go is carried in an array of its own, apart from W.
   subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, diagnose, cuts)
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: landing_weight
@@ -547,6 +618,7 @@ contains
     integer, intent(out) :: n2pct
     logical, intent(in) :: diagnose
     integer, intent(out) :: cuts(:, :)
+    real(dp), allocatable :: cost(:, :, :)
     evals = 0
     n2pct = 0
     cuts = 0
@@ -555,8 +627,16 @@ contains
     iflag = 0
     w(1, 1, pb%p) = landing_weight
     iflag(1, 1, pb%p) = pack_iflag(1, 1)
-    call step_1_last_segment(pb, w, iop, iflag, evals, cuts(:, pb%p - 1))
-    call step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts)
+    if (pb%time_cost > 0.0_dp) then
+      allocate (cost(size(w, 1), size(w, 2), size(w, 3)))
+      cost = OBJECTIVE_FORBIDDEN
+      cost(1, 1, pb%p) = 0.0_dp
+      call step_1_last_segment(pb, w, iop, iflag, evals, cuts(:, pb%p - 1), cost)
+      call step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts, cost)
+    else
+      call step_1_last_segment(pb, w, iop, iflag, evals, cuts(:, pb%p - 1))
+      call step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts)
+    end if
   end subroutine run_dynamic_program
 
 

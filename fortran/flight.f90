@@ -36,7 +36,8 @@ module fp_flight
   integer, parameter, public :: OPT_VEL_GIVEN = 11          !< 1: velocity nodes given, 0: spread (4.2)
   integer, parameter, public :: OPT_DIAGNOSE = 12           !< 1: name the cuts of an infeasible flight
   integer, parameter, public :: OPT_CONSTRAINED = 13        !< Section 7: 1 applies step 2a
-  integer, parameter, public :: NOPT = 13
+  integer, parameter, public :: OPT_COST_INDEX = 14         !< issue 10: lb of fuel per hour, >= 0
+  integer, parameter, public :: NOPT = 14
 
   public :: build_problem, option_name, flag_option
 
@@ -49,7 +50,7 @@ contains
     character(len=32), parameter :: names(NOPT) = [character(len=32) :: 'mode', 'service_ceiling', &
       'departure.altitude', 'departure.velocity', 'arrival.altitude', 'arrival.velocity', &
       'landing_weight', 'climb_gradient', 'two_percent', 'altitude_given', 'velocity_given', &
-      'diagnose', 'constrained']
+      'diagnose', 'constrained', 'cost_index']
     name = ''
     if (idx >= 1 .and. idx <= NOPT) name = names(idx)
   end function option_name
@@ -163,6 +164,7 @@ contains
     call finite('landing_weight', landing_weight); if (status /= FP_OK) return
     call finite('climb_gradient', climb_gradient); if (status /= FP_OK) return
     call finite('two_percent', two_percent); if (status /= FP_OK) return
+    call finite('cost_index', opt(OPT_COST_INDEX)); if (status /= FP_OK) return
     do k = 1, nwp
       call finite_at('waypoints', k, 'distance', wp_dist(k)); if (status /= FP_OK) return
       call finite_at('waypoints', k, 'heading', wp_heading(k)); if (status /= FP_OK) return
@@ -205,6 +207,10 @@ contains
     end if
     if (two_percent < 0.0_dp) then
       call set_error(status, message, FP_ERR_VALUE, 'two_percent: must not be negative'); return
+    end if
+    if (opt(OPT_COST_INDEX) < 0.0_dp) then
+      call set_error(status, message, FP_ERR_VALUE, 'cost_index: '//real_text(opt(OPT_COST_INDEX))// &
+        ' lb/h must not be negative'); return
     end if
     if (wp_dist(1) /= 0.0_dp) then
       call set_error(status, message, FP_ERR_VALUE, 'waypoints[0].distance: the first waypoint is the departure, at 0 nmi')
@@ -263,6 +269,7 @@ contains
     pb%p = p
     pb%climb_gradient = climb_gradient
     pb%two_percent = two_percent
+    pb%time_cost = opt(OPT_COST_INDEX) / 3600.0_dp   ! issue 10: lb/h to lb/s
     allocate (pb%h(m, p), pb%v(n, p), pb%d(p), pb%coef(NCOEF, p), pb%course_out(p), pb%course_in(p))
     pb%d = dist_nodes
     do k = 1, p

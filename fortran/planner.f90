@@ -5,14 +5,14 @@
 !> fp_ridge, fp_restricted_move, fp_path).
 module fp_planner
   use fp_kinds, only: dp
-  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_INFEASIBLE, set_error
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_INFEASIBLE, FP_ERR_VALUE, set_error
   use fp_aircraft, only: check_constants, IX_MTOW
   use fp_problem, only: problem, i8, NCUT, move_burn
   use fp_dynamic_program, only: run_dynamic_program, step_2_stage, infeasibility_message
   use fp_path, only: NO_WEIGHT, step_4_optimum_path, step_5_pressure_altitudes, path_burn, section_5_update
   use fp_flight, only: NOPT, OPT_DIAGNOSE, OPT_CONSTRAINED, OPT_CLIMB_GRADIENT, OPT_MODE, OPT_CEILING, &
     OPT_DEP_ALT, OPT_DEP_VEL, OPT_ARR_ALT, OPT_ARR_VEL, OPT_LANDING_WEIGHT, OPT_ALT_GIVEN, &
-    OPT_VEL_GIVEN, OPT_TWO_PERCENT, build_problem, flag_option
+    OPT_VEL_GIVEN, OPT_TWO_PERCENT, OPT_COST_INDEX, build_problem, flag_option
   use fp_ridge, only: check_ridge, trip_constants
   use fp_route_weather, only: weather_problem
   use fp_restricted_move, only: check_plane, plane_move_count, diagonal_distances, plane_nodes, &
@@ -141,6 +141,12 @@ contains
     call build_problem(engine, ac, opt4, alt2, vel2, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, &
       wx_dir, wx_speed, wx_temp, d4, pb4, status, message)
     if (status /= FP_OK) return
+    if (opt(OPT_COST_INDEX) > 0.0_dp) then
+      ! Section 7's plane keeps one array, W, as weight and cost: fuel only (issue 10).
+      call set_error(status, message, FP_ERR_VALUE, &
+        'cost_index: the restricted-move planner (Section 7) minimises fuel only; plan with cost_index = 0')
+      return
+    end if
     constrained = flag_option(opt, OPT_CONSTRAINED) == 1
 
     trip = wp_dist(size(wp_dist))

@@ -82,6 +82,9 @@ module fp_problem
     real(dp), allocatable :: wp_dist(:), wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
     integer, allocatable :: wx_count(:)
     real(dp), allocatable :: seg_lo(:), seg_hi(:), seg_offset(:)
+    !> Issue 10: the cost of time in lb of fuel per second (the cost index CI, lb/h, over
+    !> 3600); 0 minimises fuel alone, exactly as the report does.
+    real(dp) :: time_cost = 0.0_dp
   end type problem
 
   public :: apply_mode, node_conditions, ground_speed, prepare_nodes, check_air, move_burn, &
@@ -383,16 +386,17 @@ contains
     successor_unreachable = w_next > pb%w_unreachable
   end function successor_unreachable
 
-  !> THE OBJECTIVE of one move, what the planners minimise summed along a path: today the
-  !> fuel burn b (lb) alone, so that W stays a weight (Section 4.3 2d). A later objective
-  !> term (a cost index: b + CI * t) is added HERE, and only here; the planners' optimised
-  !> loops, which add the burn to W directly, must then call this function (see
-  !> docs/architecture.md, "A new objective").
+  !> THE OBJECTIVE of one move, what the planners minimise summed along a path: the fuel
+  !> burn b (lb) plus the cost of its time t (s) at the cost index, b + CI t (issue 10; CI
+  !> in lb/h as pb%time_cost = CI/3600 lb/s; AIAA 75-1124 eq. (3)-(4), FIDELITY F-80). With
+  !> CI = 0 it is b alone and W stays the cost (Section 4.3 2d); with CI > 0 the dynamic
+  !> program carries the cost beside W (the weights still from the burns) and its optimised
+  !> loops form the same b + time_cost t (objective_of in fp_dynamic_program).
   pure real(dp) function move_objective(pb, b, t)
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: b, t
-    ! OBJECTIVE: fuel only (pb and t are for the time term a cost index adds).
-    move_objective = b
+    ! OBJECTIVE: fuel plus the cost index times the time.
+    move_objective = b + pb%time_cost * t
   end function move_objective
 
   !> The whole of step 2a for one move from (h1, v1) at stage k-1 to (h2, v2) at stage k,

@@ -30,6 +30,7 @@ BAD = {
     "velocity_given": (0.5, "velocity_given: must be 0 or 1"),
     "diagnose": (-1, "diagnose: must be 0 or 1"),
     "constrained": (7, "constrained: must be 0 or 1"),
+    "cost_index": (-1.0, "cost_index: -1.0 lb/h must not be negative"),
 }
 
 

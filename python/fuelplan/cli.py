@@ -1,5 +1,6 @@
 """The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``,
-``compare-methods``, ``fit-ridge``, ``winds``, ``log``, ``review``, ``adapt``, ``energy-state``.
+``compare-methods``, ``fit-ridge``, ``winds``, ``log``, ``review``, ``adapt``, ``energy-state``,
+``tradeoff``.
 
 Every command is a ``_cmd_*`` function here and a parser in :func:`build_parser`; it calls the
 model (flight.py, section7.py, ...), then prints through report.py (text) or export.py
@@ -106,11 +107,25 @@ def _cmd_plan(args) -> int:
         if tail:
             print(f"fuelplan: {tail.note}", file=sys.stderr)
         return status
-    result = plan(flight, updates=file.updates, departure_weight=file.departure_weight)
+    if args.cost_index is not None:
+        flight = dataclasses.replace(flight, cost_index=args.cost_index)
+    arrival_time = args.arrival_time if args.arrival_time is not None else flight.arrival_time
+    arrival = None
+    if arrival_time is not None:  # issue 10: the least fuel arriving in time, by the cost index
+        from .costindex import plan_arrival_time
+
+        arrival = plan_arrival_time(flight, arrival_time, file.updates, file.departure_weight)
+        result = arrival.plan
+    else:
+        result = plan(flight, updates=file.updates, departure_weight=file.departure_weight)
     if args.json:
         doc = export.plan_json(result)
         if missing:
             doc["section7_missing"] = missing
+        if result.cost_index > 0 or arrival is not None:  # (the CI = 0 schema is replay --json's)
+            doc.update(fuel_lb=result.fuel, time_min=result.time_min, cost_index=result.cost_index)
+        if arrival is not None:
+            doc.update(arrival_time_asked_min=arrival.asked_min, arrival_time_achieved_min=arrival.achieved_min)
         if tail:
             doc["tail_correction"] = tail.as_json()
         if flight.aircraft.engine == "polar_jet" or flight.aircraft["MMO"] > 0 or flight.aircraft["VMO"] > 0:
@@ -131,6 +146,8 @@ def _cmd_plan(args) -> int:
         print(report.full_report(result), end="")
         if missing:
             print(f"Section 7 (--method restricted-move) not run: {missing}")
+        if arrival is not None:
+            print(report.arrival_line(arrival))
     if tail and not args.json:
         print(f"fuelplan: {tail.note}", file=sys.stderr if args.csv else sys.stdout)
     if plot:
@@ -542,6 +559,33 @@ def _cmd_energy_state(args) -> int:
     return 0
 
 
+def _cmd_tradeoff(args) -> int:
+    from . import export, report
+    from .costindex import tradeoff
+    from .flightfile import load_flight_file
+
+    plot = _plot_file(args)
+    file = load_flight_file(args.flight)
+    result = tradeoff(file.flight, args.points, file.updates, file.departure_weight)
+    if args.json:
+        print(json.dumps(export.tradeoff_json(result), indent=1))
+    else:
+        print(report.tradeoff_report(result), end="")
+    if plot:
+        from .plots import plot_tradeoff
+
+        sys.stdout.flush()
+        plot_tradeoff(result, plot)
+    return 0
+
+
+def _positive(text: str) -> float:
+    value = _nonnegative(text)
+    if value == 0.0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be positive")
+    return value
+
+
 def _nonnegative(text: str) -> float:
     try:
         value = float(text)
@@ -621,6 +665,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE",
                    help="also draw the profile, speed and fuel map to FILE (.png or .svg; needs fuelplan[plot])")
     p.add_argument("--tail", help="plan with this tail's fuel-flow correction from the flight log (fuelplan adapt)")
+    p.add_argument("--cost-index", type=_nonnegative, metavar="CI",
+                   help="minimise fuel + CI x time, CI in lb of fuel per hour (default: the file's cost_index, else 0)")
+    p.add_argument("--arrival-time", type=_positive, metavar="MINUTES",
+                   help="the least-fuel plan arriving no later than MINUTES after departure (a search on the "
+                   "cost index; default: the file's arrival_time)")
     p.add_argument("--db", metavar="PATH", help=_DB_HELP)
     p.set_defaults(func=_cmd_plan)
 
@@ -739,6 +788,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_winds)
     _add_logbook_parsers(sub)
     _add_energy_state_parser(sub)  # issue 10
+    p = sub.add_parser("tradeoff", help="fuel against time from minimum fuel to minimum time (cost index)",
+                       description="Plan the flight at cost indices from 0 (minimum fuel) to minimum time and "
+                       "print fuel (lb), time en route (min) and the marginal price of a minute saved (lb/min).")
+    p.add_argument("flight", help="the flight file")
+    p.add_argument("--points", type=int, default=20, help="number of plans (default 20)")
+    p.add_argument("--json", action="store_true",
+                   help="print a JSON list of {cost_index (lb/h), fuel_lb, time_min}")
+    p.add_argument("--plot", metavar="FILE",
+                   help="draw fuel against time to FILE (.png or .svg; needs fuelplan[plot]), cf. AIAA 75-1124 Fig. 9")
+    p.set_defaults(func=_cmd_tradeoff)
     return parser
 
 

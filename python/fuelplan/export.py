@@ -275,7 +275,6 @@ def energy_state_json(result: EnergyState, *, winds_ignored: bool = False) -> di
 
 
 
-
 def navlog_json(route_plan: RoutePlan) -> dict:
     """The navigation log as JSON: ``legs`` (:data:`~fuelplan.navlog.LEG_KEYS`), the totals
     (each the sum of the legs), the fuel, the route's legs and the notes (FIDELITY F-50)."""
@@ -314,3 +313,9 @@ def navlog_csv(route_plan: RoutePlan) -> str:
     for leg in route_plan.navlog.legs:
         writer.writerow(leg)
     return buf.getvalue()
+
+
+def tradeoff_json(t) -> list:
+    """``fuelplan tradeoff --json``: one object a plan, {cost_index (lb/h), fuel_lb, time_min}."""
+    return [{"cost_index": p.cost_index, "fuel_lb": p.fuel_lb, "time_min": p.time_min} for p in t.points]
+

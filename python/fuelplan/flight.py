@@ -84,7 +84,7 @@ def _options(flight: "Flight", **extra) -> np.ndarray:
         "arrival.altitude": flight.arrival_altitude, "arrival.velocity": flight.arrival_velocity,
         "landing_weight": flight.landing_weight, "climb_gradient": flight.climb_gradient,
         "two_percent": flight.two_percent, "altitude_given": 0, "velocity_given": 0,
-        "diagnose": 1, "constrained": 0,
+        "diagnose": 1, "constrained": 0, "cost_index": flight.cost_index,
     }
     values.update(extra)
     return np.array([float(values[name]) for name in OPTION_NAMES], dtype=np.float64)
@@ -168,6 +168,10 @@ class Flight:
     mode: str = "1982"
     climb_gradient: float = 0.10  #: step 2a(4), rise over run
     two_percent: float = 0.02     #: step 2d
+    #: issue 10: the cost of time, lb of fuel per hour (0: minimum fuel, the report's objective)
+    cost_index: float = 0.0
+    #: issue 10: a fixed arrival time, minutes after departure (None: none); plan_arrival_time
+    arrival_time: float | None = None
 
     def __post_init__(self):
         if isinstance(self.aircraft, str):
@@ -180,8 +184,12 @@ class Flight:
             raise FlightInputError("title: 25 characters or less (E.1.2 item 1)")
         for name in ("service_ceiling", "departure_altitude", "departure_velocity",
                      "arrival_altitude", "arrival_velocity", "landing_weight",
-                     "climb_gradient", "two_percent"):
+                     "climb_gradient", "two_percent", "cost_index"):
             object.__setattr__(self, name, _number(name, getattr(self, name)))
+        if self.cost_index < 0.0:
+            raise FlightInputError(f"cost_index: {self.cost_index!r} lb/h must not be negative")
+        if self.arrival_time is not None:
+            object.__setattr__(self, "arrival_time", _number("arrival_time", self.arrival_time, positive=True))
         for name in ("altitude_nodes", "velocity_nodes"):
             spec = getattr(self, name)
             if isinstance(spec, (int, np.integer)) and not isinstance(spec, bool):
@@ -282,6 +290,21 @@ class Plan:
     def departure_weight(self) -> float:
         """W(1,1,1), lb."""
         return float(self.W[0, 0, 0])
+
+    @property
+    def fuel(self) -> float:
+        """The plan's fuel, W(1,1,1) - W(1,1,P), lb."""
+        return float(self.W[0, 0, 0] - self.W[0, 0, -1])
+
+    @property
+    def time_min(self) -> float:
+        """Time en route, the sum of the segment times, minutes."""
+        return float(np.sum(self.segment_time)) / 60.0
+
+    @property
+    def cost_index(self) -> float:
+        """The cost index the plan minimised fuel + CI x time with, lb/h (issue 10)."""
+        return self.flight.cost_index
 
     @property
     def arrival_weight(self) -> float:

@@ -36,6 +36,8 @@ _TOP = {
     "departure_weight": (False, _NUM, "positive"),
     "climb_gradient": (False, _NUM, "positive"),
     "two_percent": (False, _NUM, "nonnegative"),
+    "cost_index": (False, _NUM, "nonnegative"),     # issue 10: lb of fuel per hour
+    "arrival_time": (False, _NUM, "positive"),      # issue 10: minutes after departure
 }
 _POINT = {"altitude": (True, _NUM, None), "velocity": (True, _NUM, "positive")}
 _NODES = {"altitude": (True, (int, list), None), "velocity": (True, (int, list), None),
@@ -149,7 +151,7 @@ def parse_flight_file(text: str, source: str = "<flight>", base: Path | None = N
     aircraft = doc["aircraft"]
     if base is not None and (base / aircraft).suffix == ".toml" and (base / aircraft).exists():
         aircraft = base / aircraft
-    extra = {k: float(doc[k]) for k in ("climb_gradient", "two_percent") if k in doc}
+    extra = {k: float(doc[k]) for k in ("climb_gradient", "two_percent", "cost_index", "arrival_time") if k in doc}
     if doc.get("mode") == "physical":  # FIDELITY F-102
         raise FlightInputError("mode: \"physical\" is the mode of route files ([[route]]); a flight file in the "
                                f"report's waypoint form is planned in 1982 or report mode ({lines.of('mode')})")

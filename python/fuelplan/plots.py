@@ -20,7 +20,7 @@ from .flight import Plan
 from .review import Review
 from .section7 import MethodComparison, read_handbook
 
-__all__ = ["plot_plan", "fuel_map", "plot_profiles", "plot_review", "plot_procedures", "plot_energy_state"]
+__all__ = ["plot_plan", "fuel_map", "plot_profiles", "plot_review", "plot_procedures", "plot_energy_state", "plot_tradeoff"]
 
 
 def _pyplot():
@@ -265,3 +265,31 @@ def plot_energy_state(result: EnergyState, path) -> Path:
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def plot_tradeoff(t, path, energy_state=None) -> Path:
+    """Fuel against time of the trade-off's plans (the analogue of AIAA 75-1124 Fig. 9), the
+    cost index of each distinct plan marked; with ``energy_state`` a list of EnergyState, their
+    calm-air curve beside it."""
+    path = Path(path)
+    _check_suffix(path)
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    d = t.distinct
+    ax.plot([p.time_min for p in d], [p.fuel_lb for p in d], "o-", label="dynamic program (node grid)")
+    for p in d:
+        ax.annotate(f"CI {p.cost_index:.0f}" if p.cost_index < 1e5 else "min time", (p.time_min, p.fuel_lb),
+                    textcoords="offset points", xytext=(4, 4), fontsize=7)
+    if energy_state:
+        ax.plot([r.time_min for r in energy_state], [r.fuel_lb for r in energy_state], "s--",
+                label="energy state (calm, standard day)")
+    ax.set_xlabel("time en route (min)")
+    ax.set_ylabel("fuel (lb)")
+    ax.set_title("Time-fuel trade-off (cf. AIAA 75-1124 Fig. 9)")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+

@@ -104,7 +104,36 @@ def full_report(plan: Plan) -> str:
     lines += speeds_section(plan)
     if plan.updated is not None:
         lines += updated_path(plan, plan.updated)
-    lines += ["", f"FUEL-BURN EVALUATIONS {plan.burn_evaluations}"]
+    lines += ["", f"FUEL-BURN EVALUATIONS {plan.burn_evaluations}",
+              f"FUEL {plan.fuel:.1f} LB  TIME EN ROUTE {plan.time_min:.2f} MIN  COST INDEX {plan.cost_index:.1f} LB/H"]
+    return "\n".join(lines) + "\n"
+
+
+# ----------------------------------------------------------------------------- issue 10
+
+def arrival_line(a) -> str:
+    """The arrival time asked beside the one achieved (an ArrivalPlan of costindex.py)."""
+    line = (f"ARRIVAL TIME ASKED {a.asked_min:.2f} MIN, ACHIEVED {a.achieved_min:.2f} MIN "
+            f"(COST INDEX {a.cost_index:.2f} LB/H; REACHABLE {a.fastest_min:.2f} TO {a.least_fuel_min:.2f} MIN)")
+    return line + (f"\nNOTE: {a.note}" if a.note else "")
+
+
+def tradeoff_report(t) -> str:
+    """``fuelplan tradeoff``: each plan's cost index, fuel and time, and the marginal price of a
+    minute saved between consecutive distinct plans (a Tradeoff of costindex.py)."""
+    lines = ["TIME AGAINST FUEL (cost index CI: the plan minimises fuel + CI x time)",
+             "  CI (lb/h)     fuel (lb)   time (min)   price of a minute saved (lb/min)"]
+    distinct = t.distinct
+    prices = dict(zip((id(p) for p in distinct[1:]), t.marginal_price()))
+    for p in t.points:
+        price = prices.get(id(p))
+        text = "" if price is None else f"{price:10.2f}"
+        same = "" if any(p is d for d in distinct) else "   (same plan as above)"
+        lines.append(f"  {p.cost_index:10.1f} {p.fuel_lb:12.2f} {p.time_min:12.2f}   {text}{same}")
+    d0, d1 = distinct[0], distinct[-1]
+    if len(distinct) > 1:
+        lines.append(f"  minimum fuel to minimum time: +{d1.fuel_lb - d0.fuel_lb:.2f} lb for "
+                     f"{d0.time_min - d1.time_min:.2f} min saved")
     return "\n".join(lines) + "\n"
 
 
