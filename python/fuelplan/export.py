@@ -259,6 +259,7 @@ def procedures_json(kind: str, cases: list) -> list[dict]:
             out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "range_m": round(c.range_m, 1),
                         "time_s": round(c.time_s, 3), "optimal_range_m": round(c.optimal_range_m, 1),
                         "optimal_time_s": round(c.optimal_time_s, 3)})
+    return out
 
 
 def energy_state_json(result: EnergyState, *, winds_ignored: bool = False) -> dict:

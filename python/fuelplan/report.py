@@ -402,6 +402,7 @@ def procedures_report(kind: str, cases: list) -> str:
             lines.append(f"  {c.weight_kn:4.0f} {c.cas_kt:10.2f} {c.range_m:9.1f} {c.time_s:8.2f} |"
                          f" {c.optimal_range_m:11.1f} {c.optimal_time_s:8.2f} |"
                          f" {c.range_m - c.optimal_range_m:8.1f} {c.time_s - c.optimal_time_s:8.2f}")
+    return "\n".join(lines) + "\n"
 
 
 def energy_state_report(result: EnergyState, *, title: str = "", winds_ignored: bool = False, rows: int = 11) -> str:
