@@ -163,3 +163,14 @@ def test_cli_tradeoff_json(capsys, tmp_path):
     out = tmp_path / "tradeoff.png"
     assert main(["tradeoff", str(SAMPLE_FILE), "--points", "6", "--plot", str(out)]) == 0
     assert out.stat().st_size > 0 and "price of a minute saved" in capsys.readouterr().out
+
+
+def test_cli_plan_sigma_is_the_documented_cost_index(capsys):
+    # F-80: sigma = 0.8 is CI = 2204.62 x 0.2/0.8 = 551.16 lb/h
+    assert main(["plan", str(SAMPLE_FILE), "--sigma", "0.8", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["cost_index"] == pytest.approx(1000.0 / 0.45359237 * 0.2 / 0.8, rel=1e-12)
+    assert main(["plan", str(SAMPLE_FILE), "--sigma", "0", "--json"]) == 0
+    fastest = json.loads(capsys.readouterr().out)
+    assert fastest["cost_index"] == costindex.CI_MINIMUM_TIME
+

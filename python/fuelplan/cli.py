@@ -107,7 +107,12 @@ def _cmd_plan(args) -> int:
         if tail:
             print(f"fuelplan: {tail.note}", file=sys.stderr)
         return status
-    if args.cost_index is not None:
+    if args.sigma is not None:  # eq. (4)'s sigma as a cost index (F-80); sigma = 0: minimum time
+        from .costindex import CI_MINIMUM_TIME
+        from .energy_state import sigma_to_cost_index
+
+        flight = dataclasses.replace(flight, cost_index=min(sigma_to_cost_index(args.sigma), CI_MINIMUM_TIME))
+    elif args.cost_index is not None:
         flight = dataclasses.replace(flight, cost_index=args.cost_index)
     arrival_time = args.arrival_time if args.arrival_time is not None else flight.arrival_time
     arrival = None
@@ -665,8 +670,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE",
                    help="also draw the profile, speed and fuel map to FILE (.png or .svg; needs fuelplan[plot])")
     p.add_argument("--tail", help="plan with this tail's fuel-flow correction from the flight log (fuelplan adapt)")
-    p.add_argument("--cost-index", type=_nonnegative, metavar="CI",
-                   help="minimise fuel + CI x time, CI in lb of fuel per hour (default: the file's cost_index, else 0)")
+    ci = p.add_mutually_exclusive_group()
+    ci.add_argument("--cost-index", type=_nonnegative, metavar="CI",
+                    help="minimise fuel + CI x time, CI in lb of fuel per hour (default: the file's cost_index, else 0)")
+    ci.add_argument("--sigma", type=float, metavar="S",
+                    help="AIAA 75-1124 eq. (4)'s sigma instead, 1 minimum fuel to 0 minimum time "
+                    "(CI = 2204.6 lb/h x (1 - S)/S, docs/fidelity.md F-80)")
     p.add_argument("--arrival-time", type=_positive, metavar="MINUTES",
                    help="the least-fuel plan arriving no later than MINUTES after departure (a search on the "
                    "cost index; default: the file's arrival_time)")
