@@ -9,15 +9,19 @@
 !> c_fuel = 1, c_time = CI/3600 for a cost index CI in lb/h, or c_fuel = sigma and c_time =
 !> (1 - sigma) U/3600 for eq. (4)'s sigma (FIDELITY F-80, the unit U in docs/fidelity.md).
 !>
-!> Depends only on the lower modules (kinds, status, aircraft, atmosphere, fuel_burn).
+!> Depends only on the lower modules (kinds, status, aircraft, atmosphere, jet_model, fuel_burn).
+!> The polar jet (issue 11's B767): its drag, maximum thrust and c of fp_jet_model, fuel flow
+!> c max(F_n, 0), thrust from 0 (F-78) to the maximum, and the node envelope (VMO, MMO, HMAX).
 module fp_energy_state
   use fp_kinds, only: dp, G_FTS2, FPS_PER_KT, FT_PER_NMI
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, set_error, real_text
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_aircraft, only: NAC, IX_SW, IX_VS, IX_VNE, PHASE_CLIMB, PHASE_CRUISE, ENGINE_TURBOJET, &
-    ENGINE_PISTON, check_constants
+    ENGINE_PISTON, ENGINE_POLAR_JET, check_constants
+  use fp_jet_model, only: polar_jet_state, node_in_envelope
   use fp_atmosphere, only: density_a14
-  use fp_fuel_burn, only: turboprop_form, piston_form, turbojet_form, max_fuel_flow, idle_fuel_flow
+  use fp_fuel_burn, only: turboprop_form, piston_form, turbojet_form, polar_jet_form, max_fuel_flow, &
+    idle_fuel_flow
   implicit none
   private
 
@@ -213,17 +217,42 @@ contains
   !> (FIDELITY F-82).
   pure real(dp) function standard_density(h)
     real(dp), intent(in) :: h
-    standard_density = density_a14(59.0_dp - 0.003566_dp * min(h, 36089.0_dp), h)
+    standard_density = density_a14(standard_temperature(h), h)
   end function standard_density
+
+  !> The standard day's temperature (deg F) at h (ft), step 5's lapse (F-82).
+  pure real(dp) function standard_temperature(h)
+    real(dp), intent(in) :: h
+    standard_temperature = 59.0_dp - 0.003566_dp * min(h, 36089.0_dp)
+  end function standard_temperature
 
   !> Drag of Figure 2-1 in level, unaccelerated flight: K1 q/2 + 2 K2 W^2/q, q = rho S V_T^2.
   pure real(dp) function drag(pb, h, vt)
     type(es_problem), intent(in) :: pb
     real(dp), intent(in) :: h, vt
-    real(dp) :: q
+    real(dp) :: q, tmax, c
+    if (pb%engine == ENGINE_POLAR_JET) then
+      call polar_jet_state(pb%ac, vt / FPS_PER_KT, standard_density(h), standard_temperature(h), pb%weight, &
+        drag, tmax, c)
+      return
+    end if
     q = standard_density(h) * pb%ac(IX_SW) * vt**2
     drag = pb%ac(1) * q / 2.0_dp + 2.0_dp * pb%ac(2) * pb%weight**2 / q
   end function drag
+
+  !> The polar jet's maximum thrust (lbf) and c (lb/(lbf s)) at (h, vt); and whether the
+  !> point is inside its envelope.
+  pure subroutine jet_limits(pb, h, vt, tmax, c, inside)
+    type(es_problem), intent(in) :: pb
+    real(dp), intent(in) :: h, vt
+    real(dp), intent(out) :: tmax, c
+    logical, intent(out) :: inside
+    real(dp) :: d, rho, tf
+    rho = standard_density(h)
+    tf = standard_temperature(h)
+    call polar_jet_state(pb%ac, vt / FPS_PER_KT, rho, tf, pb%weight, d, tmax, c)
+    inside = node_in_envelope(pb%ac, vt / FPS_PER_KT, rho, tf)
+  end subroutine jet_limits
 
   !> The fuel flow (lb/s) of the engine form at thrust fn, true airspeed vt (ft/s), altitude h
   !> and climb rate hdot (ft/s): the segment forms of fuel_burn over one second, no less than
@@ -231,14 +260,23 @@ contains
   pure real(dp) function flow(pb, h, vt, fn, hdot)
     type(es_problem), intent(in) :: pb
     real(dp), intent(in) :: h, vt, fn, hdot
-    flow = flow_e17(pb, h, vt, fn, hdot, exp(pb%ac(17) * h))
+    real(dp) :: tmax, c
+    logical :: inside
+    if (pb%engine == ENGINE_POLAR_JET) then
+      call jet_limits(pb, h, vt, tmax, c, inside)
+      flow = flow_e17(pb, h, vt, fn, hdot, c)
+    else
+      flow = flow_e17(pb, h, vt, fn, hdot, exp(pb%ac(17) * h))
+    end if
   end function flow
 
-  !> flow with e17 = exp(K17 h) given (the turboprop's altitude term).
+  !> flow with e17 = exp(K17 h) given (the turboprop's altitude term; the polar jet's c).
   pure real(dp) function flow_e17(pb, h, vt, fn, hdot, e17) result(flow)
     type(es_problem), intent(in) :: pb
     real(dp), intent(in) :: h, vt, fn, hdot, e17
     select case (pb%engine)
+    case (ENGINE_POLAR_JET)
+      flow = polar_jet_form(e17, 1.0_dp, fn)
     case (ENGINE_TURBOJET)
       flow = turbojet_form(pb%ac, 1.0_dp, vt, fn, h, h)
     case (ENGINE_PISTON)
@@ -309,6 +347,16 @@ contains
     real(dp), intent(in) :: h, vt, d
     integer, intent(in) :: phase
     real(dp), intent(out) :: fn_lo, fn_hi, wfmax
+    real(dp) :: tmax, c
+    logical :: inside
+    if (pb%engine == ENGINE_POLAR_JET) then
+      ! idle thrust 0 (F-78) to the maximum thrust; no fuel-flow row (F-76); the envelope
+      call jet_limits(pb, h, vt, tmax, c, inside)
+      fn_lo = 0.0_dp
+      fn_hi = merge(tmax, -1.0_dp, inside)
+      wfmax = max(c * tmax, idle_fuel_flow(pb%ac))
+      return
+    end if
     wfmax = max_fuel_flow(h, phase, pb%ac)
     fn_lo = thrust_for_flow(pb, h, vt, d, idle_fuel_flow(pb%ac))
     fn_hi = thrust_for_flow(pb, h, vt, d, wfmax)
@@ -337,11 +385,16 @@ contains
     type(es_problem), intent(in) :: pb
     real(dp), intent(in) :: e, v
     real(dp), intent(out) :: wf, lam
-    real(dp) :: h, vt, d, wfmax
+    real(dp) :: h, vt, d, wfmax, fn_lo, fn_hi
     vt = v * FPS_PER_KT
     h = e - vt**2 / (2.0_dp * G_FTS2)
     d = drag(pb, h, vt)
-    wfmax = max_fuel_flow(h, PHASE_CRUISE, pb%ac)
+    if (pb%engine == ENGINE_POLAR_JET) then
+      call thrust_range(pb, h, vt, d, PHASE_CRUISE, fn_lo, fn_hi, wfmax)
+      if (d > fn_hi) wfmax = -1.0_dp   ! beyond the thrust or outside the envelope
+    else
+      wfmax = max_fuel_flow(h, PHASE_CRUISE, pb%ac)
+    end if
     wf = flow(pb, h, vt, d, 0.0_dp)
     lam = huge(1.0_dp)
     if (wf <= wfmax) lam = (pb%c_fuel * wf + pb%c_time) / vt
@@ -455,6 +508,13 @@ contains
     sp%h = e - sp%vt**2 / (2.0_dp * G_FTS2)
     sp%d = drag(pb, sp%h, sp%vt)
     sp%e17 = exp(pb%ac(17) * sp%h)
+    if (pb%engine == ENGINE_POLAR_JET) then
+      block
+        real(dp) :: tmax
+        logical :: inside
+        call jet_limits(pb, sp%h, sp%vt, tmax, sp%e17, inside)   ! e17 holds the jet's c
+      end block
+    end if
     call thrust_range(pb, sp%h, sp%vt, sp%d, merge(PHASE_CLIMB, PHASE_CRUISE, seg == SEG_CLIMB), sp%fn_lo, sp%fn_hi, sp%wfmax)
     if (seg == SEG_CLIMB) then
       a = max(sp%fn_lo, sp%d + EDOT_MIN * pb%weight / sp%vt)

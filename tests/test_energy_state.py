@@ -94,14 +94,18 @@ def test_replay_through_the_segment_burn_agrees_to_half_a_percent(calm, optimum,
     assert es.replay_fuel(result, calm) == pytest.approx(result.fuel_lb, rel=0.005)
 
 
-@pytest.mark.parametrize("engine", ["piston", "turbojet"])
+@pytest.mark.parametrize("engine", ["piston", "turbojet", "polar_jet"])
 @pytest.mark.parametrize("cost_index", [0.0, 300.0])
 def test_every_engine_form_replays_to_half_a_percent(king_air, cessna, engine, cost_index):
     if engine == "piston":
         flight = _calm_flight(cessna, 2000.0, 120.0, 250.0, 6500.0, 25000.0)
-    else:
+    elif engine == "turbojet":
         flight = _calm_flight(_test_jet(king_air), 5000.0, 150.0, 400.0, 11250.0, 35000.0)
-    result = es.solve_flight(flight, cost_index=cost_index, nodes=101)
+    else:  # issue 11's B767-300ER (the polar jet of Franco et al.)
+        b767 = fuelplan.load_aircraft("b767_300er")
+        flight = _calm_flight(b767, 10000.0, 280.0, 800.0, 300000.0, 41000.0)
+        cost_index *= 10.0
+    result = es.solve_flight(flight, cost_index=cost_index, nodes=51 if engine == "polar_jet" else 101)
     assert es.replay_fuel(result, flight) == pytest.approx(result.fuel_lb, rel=0.005)
 
 
