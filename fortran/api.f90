@@ -1012,6 +1012,7 @@ contains
     end if
     call insert_distance_nodes(wp_dist, d, wp_before, is_wp)
   end subroutine distance_nodes
+
   ! ---- Issue 10: the energy-state optimum (fp_energy_state), one block. ----
 
   !> Sizes of the energy state: kind 1 the summary, 2 the schedule columns, 3 the inputs.
