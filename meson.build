@@ -123,6 +123,7 @@ py.install_sources(
   'python/fuelplan/navlog.py',
   'python/fuelplan/energy_state.py',
   'python/fuelplan/costindex.py',
+  'python/fuelplan/batch.py',
   'python/fuelplan/cli.py',
   'python/fuelplan/__main__.py',
   subdir: 'fuelplan',

@@ -8,6 +8,7 @@ from .errors import (AircraftError, FlightInputError, FuelplanError, InfeasibleF
                      MissingExtraError)
 from .flight import Flight, Plan, Update, UpdatedPath, Waypoint, Weather, plan
 from .flightfile import FlightFile, load_flight, load_flight_file, parse_flight, parse_flight_file
+from .batch import plan_many
 from .fuel import (density_from_temperature, idle_fuel_flow, isa_density, max_fuel_flow,
                    pressure_altitude, segment_burn)
 from .route import Route, RoutePoint, load_route, parse_route
@@ -22,7 +23,7 @@ except _metadata.PackageNotFoundError:  # pragma: no cover (a source tree not in
 __all__ = [
     "Route", "RoutePoint", "RoutePlan", "load_route", "parse_route", "plan_route",
     "Flight", "Plan", "Update", "UpdatedPath", "Waypoint", "Weather", "plan",
-    "FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file",
+    "FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file", "plan_many",
     "Aircraft", "available_aircraft", "load_aircraft",
     "AircraftError", "FlightInputError", "FuelplanError", "InfeasibleFlightError",
     "MissingExtraError", "density_from_temperature", "idle_fuel_flow", "isa_density", "max_fuel_flow",

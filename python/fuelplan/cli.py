@@ -807,6 +807,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE",
                    help="draw fuel against time to FILE (.png or .svg; needs fuelplan[plot]), cf. AIAA 75-1124 Fig. 9")
     p.set_defaults(func=_cmd_tradeoff)
+
+    from .batch import add_parser as add_batch_parser  # batch (issue 14)
+
+    add_batch_parser(sub)
     return parser
 
 
