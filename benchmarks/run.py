@@ -571,6 +571,11 @@ def main(argv=None) -> int:
     text = render(res)
     out = args.output if args.output is not None else (None if args.quick else ROOT / "docs" / "performance.md")
     if out is not None:
+        # keep the section benchmarks/batch.py writes (issue 14) between its markers
+        old = out.read_text() if out.exists() else ""
+        begin, end = "<!-- benchmarks/batch.py: begin -->", "<!-- benchmarks/batch.py: end -->"
+        if begin in old and end in old:
+            text += "\n\n" + old[old.index(begin):old.index(end) + len(end)]
         out.write_text(text + "\n")
         log(f"wrote {out}")
     else:

@@ -145,6 +145,25 @@ def test_plan_many_takes_flights_and_paths():
     assert frame["fuel_lb"][0] == pytest.approx(11784.3645 - 11250.0, abs=1e-3)
 
 
+def test_a_failed_task_gives_error_rows_and_the_batch_goes_on(threads_client, monkeypatch):
+    flights = [dataclasses.replace(load_flight(FLIGHTS / "appendix_d.toml"), landing_weight=w)
+               for w in (10800.0, 11000.0, 11250.0, 11500.0)]
+    chunk = batch.plan_chunk
+
+    def dies_on_case_0(cases):
+        if cases[0][0] == 0:
+            raise RuntimeError("worker lost")
+        return chunk(cases)
+
+    monkeypatch.setattr(batch, "plan_chunk", dies_on_case_0)  # the in-process workers see it
+    stats = {}
+    frame = batch.plan_many(flights, threads_client, min_cluster_seconds=0.0, stats=stats)
+    assert stats["tasks"] == 2 and stats["failed_tasks"] == 1
+    assert list(frame["status"]) == ["error", "error", "ok", "ok"]
+    assert frame["error"][0] == "task failed: RuntimeError: worker lost"
+    assert frame["departure_weight"][2] == fuelplan.plan(flights[2]).departure_weight
+
+
 def test_small_batch_with_a_client_plans_in_process(threads_client):
     stats = {}
     frame = batch.plan_many([load_flight(FLIGHTS / "appendix_d.toml")], threads_client, stats=stats)

@@ -315,7 +315,7 @@ def group_cases(costs: Sequence[float], workers: int) -> list[range]:
 
 
 def _path_string(values) -> str:
-    return " ".join(str(int(x)) for x in values)
+    return " ".join(map(str, values.tolist()))
 
 
 def _plan_case(case: Case) -> dict:
@@ -511,7 +511,10 @@ def run_spec(spec_path: str | Path, *, workers: int | None = None, scheduler: st
                 raise FuelplanError("batch: a cluster needs dask.distributed "
                                     "(pip install 'fuelplan[batch]')") from None
             if scheduler is not None:
-                client = Client(scheduler)
+                try:
+                    client = Client(scheduler)
+                except (OSError, TimeoutError, ValueError) as exc:
+                    raise FuelplanError(f"--scheduler: no cluster at {scheduler!r}: {exc}") from None
                 how = f"scheduler {scheduler}"
             else:
                 import logging
@@ -552,7 +555,8 @@ def add_parser(sub) -> None:
         "A summary (cases, failures, wall time in s, plans per second) goes to standard error.")
     p.add_argument("spec", help="the SPEC file (TOML)")
     p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help="worker processes of the LocalCluster (default: one per core)")
+                   help="worker processes of the LocalCluster (default: one per core; "
+                   "ignored with --scheduler)")
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="use the running cluster at ADDRESS (e.g. tcp://HOST:8786) instead of starting one")
     p.add_argument("--out", metavar="FILE",
