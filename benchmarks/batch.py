@@ -111,6 +111,9 @@ def measure(name, flight, weights, clients, reps):
            "median_s": {w: float(np.median(t)) for w, t in times.items()},
            "all_s": times}
     out["plans_per_s"] = {w: n / s for w, s in out["median_s"].items()}
+    from fuelplan.batch import estimate_seconds
+
+    out["estimated_s"] = n * estimate_seconds(flight.m, flight.n, int(flight.distance_nodes))
     return out
 
 
@@ -160,6 +163,9 @@ def render(res) -> str:
         L.append(f"| {b['label']} | {b['cases']} | {cell('loop')} | {cell('in-process')} | "
                  f"{cell('1 worker')} | {cell('2 workers')} | {p['2 workers'] / p['1 worker']:.2f}x | "
                  f"{b['machine_cpu_s']:.0f} of {b['elapsed_s'] * res['cpus']:.0f} core-s |")
+    L += ["", "The grouping's cost estimate against the plain loop's time: "
+          + ", ".join(f"{b['label']} {b['estimated_s']:.2f} s estimated, {b['median_s']['loop']:.2f} s "
+                      "measured" for b in res["batches"]) + "."]
     L += ["", f"{res['reps']} repetitions of each way, interleaved; the clusters are "
           "`LocalCluster(n_workers=k, threads_per_worker=1, processes=True)`, started "
           f"({res['startup_s']['1']:.2f} s for 1 worker, {res['startup_s']['2']:.2f} s for 2) and "
@@ -189,6 +195,7 @@ def write_section(text: str, path: Path) -> None:
 
 
 def main(argv=None) -> int:
+    logging.getLogger("distributed").setLevel(logging.WARNING)
     ap = argparse.ArgumentParser(description="fuelplan batch benchmarks (issue 14)")
     ap.add_argument("--quick", action="store_true", help="fewer cases and repetitions; writes nothing")
     ap.add_argument("--reps", type=int, default=None, help="repetitions of each way (default 3, quick 1)")

@@ -268,22 +268,20 @@ def spec_cases(spec: Spec) -> list[Case]:
 
 # ----------------------------------------------------------------------------- planning
 
-def estimate_seconds(flight: Flight | None) -> float:
-    """The estimated solve time of one case (s), from its node counts (module docstring)."""
-    if flight is None:
-        return 0.0
-    m, n = flight.m, flight.n
-    p = flight.distance_nodes if isinstance(flight.distance_nodes, int) else 10
+def estimate_seconds(m: int, n: int, p: int) -> float:
+    """The estimated solve time (s) of a plan of M x N x P nodes (module docstring)."""
     return 50e-6 + 35e-9 * m * n * p * math.sqrt(m * n)
 
 
 def _case_seconds(case: Case) -> float:
-    flight = case.flight
-    if flight is not None:
-        for key, value in case.values:
-            if key in ("altitude_nodes", "velocity_nodes", "distance_nodes"):
-                flight = dataclasses.replace(flight, **{key: value})
-    return estimate_seconds(flight)
+    if case.flight is None:
+        return 0.0
+    counts = {"altitude_nodes": case.flight.m, "velocity_nodes": case.flight.n,
+              "distance_nodes": int(case.flight.distance_nodes)}
+    for key, value in case.values:
+        if key in counts:
+            counts[key] = value
+    return estimate_seconds(*counts.values())
 
 
 def group_cases(costs: Sequence[float], workers: int) -> list[range]:
@@ -365,6 +363,23 @@ def _error_rows(chunk, message: str) -> list[dict]:
     return rows
 
 
+def _fetch(client, futures) -> dict:
+    """The results of finished futures by key; an exception in place of one that cannot be
+    fetched (tried twice)."""
+    if not futures:
+        return {}
+    try:
+        return dict(zip((f.key for f in futures), client.gather(futures)))
+    except Exception:  # noqa: BLE001  one by one, once more
+        out = {}
+        for f in futures:
+            try:
+                out[f.key] = f.result()
+            except Exception as exc:  # noqa: BLE001
+                out[f.key] = exc
+        return out
+
+
 def _progress(total: int, enabled: bool):
     if not enabled:
         return None
@@ -416,17 +431,23 @@ def plan_cases(cases: Sequence[Case], client=None, *, progress: bool | None = No
 
         futures = client.map(plan_chunk, chunks, pure=False)
         index = {f.key: c for f, c in zip(futures, chunks)}
-        for future, result in as_completed(futures, with_results=True, raise_errors=False):
-            chunk = index[future.key]
-            if future.status != "finished":  # e.g. KilledWorker after repeated deaths
-                failed_tasks += 1
-                exc = result[1] if isinstance(result, tuple) else result
-                rows += _error_rows(chunk, f"task failed: {type(exc).__name__}: {exc}")
-            else:
-                rows += result
-            if bar is not None:
-                bar.update(len(chunk))
-            future.release()
+        # Results are fetched here, a batch of finished tasks at a time, not by as_completed's
+        # own with_results (which fetches each in the client's event loop and, when one fetch
+        # fails inside the comm layer, never yields that task: the batch would hang).
+        for done in as_completed(futures).batches():
+            results = _fetch(client, [f for f in done if f.status == "finished"])
+            for future in done:
+                chunk = index[future.key]
+                result = results.get(future.key) if future.status == "finished" else future.exception()
+                if isinstance(result, BaseException) or result is None:
+                    # a task whose worker kept dying (KilledWorker), or whose result was lost
+                    failed_tasks += 1
+                    rows += _error_rows(chunk, f"task failed: {type(result).__name__}: {result}")
+                else:
+                    rows += result
+                if bar is not None:
+                    bar.update(len(chunk))
+                future.release()
     else:
         for chunk in chunks:
             rows += plan_chunk(chunk)
