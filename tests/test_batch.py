@@ -16,7 +16,7 @@ import pytest
 import fuelplan
 from fuelplan import FlightInputError, FuelplanError
 from fuelplan import batch, cli
-from fuelplan.flightfile import flight_updates, load_flight
+from fuelplan.flightfile import load_flight, load_flight_file
 
 from conftest import FIXTURES
 
@@ -34,6 +34,9 @@ def _write_flights(tmp_path):
     steep.write_text(SAMPLE.replace('mode = "1982"', 'mode = "1982"\nclimb_gradient = 0.001')
                      .replace("arrival = { altitude = 5000.0", "arrival = { altitude = 30000.0"))
     assert "climb_gradient" in steep.read_text() and "30000.0, velocity" in steep.read_text()
+    # a Section 5 update at node 12: refused with 10 distance nodes, planned with 13
+    upd = tmp_path / "flights" / "upd.toml"
+    upd.write_text("departure_weight = 11800.0\n" + SAMPLE + "\n[[updates]]\nnode = 12\nweight = 11300.0\n")
     return good, bad, steep
 
 
@@ -47,17 +50,16 @@ def _spec(tmp_path):
         f'flights = ["{good[0].as_posix()}", "flights/*.toml", "{good[1].as_posix()}"]\n'
         "[sweep]\nlanding_weight = [10800.0, 11250.0, 5000.0]\ndistance_nodes = [10, 13]\n")
     # SPEC order: the files as listed, a glob's sorted by name; the last key fastest
-    files = [good[0], tmp_path / "flights" / "bad.toml", tmp_path / "flights" / "steep.toml", good[1]]
+    files = [good[0]] + [tmp_path / "flights" / f"{n}.toml" for n in ("bad", "steep", "upd")] + [good[1]]
     return spec, files
 
 
 def _alone(path, landing_weight, distance_nodes):
     """The independent path: the case planned by itself with fuelplan.plan."""
     try:
-        flight = load_flight(path)
-        updates, departure_weight = flight_updates(flight)
-        flight = dataclasses.replace(flight, landing_weight=landing_weight, distance_nodes=distance_nodes)
-        p = fuelplan.plan(flight, updates=updates, departure_weight=departure_weight)
+        file = load_flight_file(path)
+        flight = dataclasses.replace(file.flight, landing_weight=landing_weight, distance_nodes=distance_nodes)
+        p = fuelplan.plan(flight, updates=file.updates, departure_weight=file.departure_weight)
     except FuelplanError as exc:
         return {"status": "error", "error": str(exc)}
     return {"status": "ok", "error": "", "fuel_lb": p.departure_weight - p.arrival_weight,
@@ -69,8 +71,8 @@ def _alone(path, landing_weight, distance_nodes):
 def _check_rows(frame, files):
     expected = [(f, lw, dn) for f in files
                 for lw, dn in itertools.product(SWEEP["landing_weight"], SWEEP["distance_nodes"])]
-    assert len(frame) == len(expected) == 24
-    assert list(frame["case"]) == list(range(24))
+    assert len(frame) == len(expected) == 30
+    assert list(frame["case"]) == list(range(30))
     for row, (path, lw, dn) in zip(frame.itertuples(index=False), expected):
         assert _name(row.flight) == path.name
         assert (row.landing_weight, row.distance_nodes) == (lw, dn)
@@ -83,8 +85,12 @@ def _check_rows(frame, files):
         else:
             assert np.isnan(row.fuel_lb) and row.iop == ""
     status = dict(zip(frame["case"], frame["status"]))
-    # the bad file (6 cases), the steep flight (6), landing weight 5,000 lb below OEW (2 x 2 more)
-    assert sum(s == "error" for s in status.values()) == 6 + 6 + 4
+    # the bad file (6 cases), the steep flight (6), landing weight 5,000 lb below OEW (3 x 2
+    # more), the update at node 12 of 10 (2 more)
+    assert sum(s == "error" for s in status.values()) == 6 + 6 + 6 + 2
+    upd = frame[frame["flight"].str.endswith("upd.toml")]
+    assert list(upd["status"]) == ["error", "ok"] * 2 + ["error", "error"]
+    assert upd["error"].iloc[0].startswith("updates.node: 12")
     assert frame.loc[frame["flight"].str.endswith("bad.toml"), "error"].str.startswith("landing_weight").all()
     steep = frame["flight"].str.endswith("steep.toml") & (frame["landing_weight"] != 5000.0)
     assert frame.loc[steep, "error"].str.contains("climb gradient").all() and steep.sum() == 4
@@ -118,7 +124,7 @@ def test_command_line_parquet_csv_and_an_existing_scheduler(tmp_path, threads_cl
     out_parquet, out_csv = tmp_path / "rows.parquet", tmp_path / "rows.csv"
     assert cli.main(["batch", str(spec), "--out", str(out_parquet)]) == 0
     summary = capsys.readouterr().err.strip().splitlines()[-1]
-    assert summary.startswith("fuelplan batch: 24 cases, 16 failed, ") and "plans/s" in summary
+    assert summary.startswith("fuelplan batch: 30 cases, 20 failed, ") and "plans/s" in summary
     _check_rows(pd.read_parquet(out_parquet), files)
     address = threads_client.scheduler.address
     assert cli.main(["batch", str(spec), "--scheduler", address, "--out", str(out_csv)]) == 0

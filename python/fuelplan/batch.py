@@ -54,13 +54,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
+from ._extras import require
 from .aircraft import tomllib
 from .errors import FlightInputError, FuelplanError
-from .flight import MODES, Flight, plan
-from .flightfile import _Lines, flight_updates, load_flight
+from .flight import MODES, Flight, Update, plan
+from .flightfile import FlightFile, _Lines, load_flight_file
 
-__all__ = ["Case", "Spec", "SWEEP_KEYS", "COLUMNS", "load_spec", "parse_spec", "spec_cases",
-           "plan_many", "plan_cases", "estimate_seconds", "group_cases", "run_spec"]
+__all__ = ["Case", "Spec", "SweepKey", "SWEEP_KEYS", "COLUMNS", "BatchRun", "load_spec", "parse_spec",
+           "spec_cases", "check_sweep", "plan_many", "plan_cases", "plan_chunk", "estimate_seconds",
+           "group_cases", "run_spec", "default_workers"]
 
 #: The result columns before and after the swept keys' columns.
 COLUMNS_BEFORE = ("case", "flight")
@@ -167,7 +169,7 @@ class Case:
     flight: Flight | None            #: None when the flight file could not be loaded
     values: tuple[tuple[str, Any], ...] = ()
     load_error: str = ""
-    updates: tuple = ()
+    updates: tuple[Update, ...] = ()
     departure_weight: float | None = None
 
 
@@ -246,11 +248,20 @@ def load_spec(path: str | Path) -> Spec:
     return parse_spec(text, str(path), base=path.parent)
 
 
-def _case_rows(label: str, flight: Flight | None, error: str, sweep: dict[str, list]) -> list[Case]:
-    updates, departure_weight = flight_updates(flight) if flight is not None else ((), None)
+def _case_rows(label: str, file: FlightFile | None, error: str, sweep: dict[str, list]) -> list[Case]:
+    flight = file.flight if file is not None else None
+    updates = tuple(file.updates) if file is not None else ()
+    departure_weight = file.departure_weight if file is not None else None
     keys = list(sweep)
-    return [Case(label, flight, tuple(zip(keys, combo)), error, tuple(updates), departure_weight)
+    return [Case(label, flight, tuple(zip(keys, combo)), error, updates, departure_weight)
             for combo in itertools.product(*(sweep[k] for k in keys))]
+
+
+def _load(path) -> tuple[FlightFile | None, str]:
+    try:
+        return load_flight_file(path), ""
+    except FuelplanError as exc:
+        return None, str(exc)
 
 
 def spec_cases(spec: Spec) -> list[Case]:
@@ -258,11 +269,7 @@ def spec_cases(spec: Spec) -> list[Case]:
     cannot be read as a flight gives error cases, not an exception."""
     cases: list[Case] = []
     for path, label in zip(spec.files, spec.labels):
-        try:
-            flight, error = load_flight(path), ""
-        except FuelplanError as exc:
-            flight, error = None, str(exc)
-        cases += _case_rows(label, flight, error, spec.sweep)
+        cases += _case_rows(label, *_load(path), spec.sweep)
     return cases
 
 
@@ -383,15 +390,12 @@ def _fetch(client, futures) -> dict:
 def _progress(total: int, enabled: bool):
     if not enabled:
         return None
-    try:
-        from tqdm import tqdm
-    except ImportError:  # pragma: no cover
-        return None
+    tqdm = require("tqdm", "batch", "the batch progress bar").tqdm
     return tqdm(total=total, unit="plan", file=sys.stderr, desc="fuelplan batch", leave=False)
 
 
 def _frame(rows: list[dict], keys: Sequence[str]):
-    import pandas as pd
+    pd = require("pandas", "batch", "batch planning")
 
     rows.sort(key=lambda r: r["case"])
     columns = list(COLUMNS_BEFORE) + list(keys) + list(COLUMNS)
@@ -427,7 +431,7 @@ def plan_cases(cases: Sequence[Case], client=None, *, progress: bool | None = No
     rows: list[dict] = []
     failed_tasks = 0
     if use_cluster:
-        from distributed import as_completed
+        as_completed = require("distributed", "batch", "batch planning on Dask").as_completed
 
         futures = client.map(plan_chunk, chunks, pure=False)
         index = {f.key: c for f, c in zip(futures, chunks)}
@@ -461,13 +465,13 @@ def plan_cases(cases: Sequence[Case], client=None, *, progress: bool | None = No
     return _frame(rows, keys)
 
 
-def plan_many(flights: Iterable[Flight | str | os.PathLike], client=None, *,
+def plan_many(flights: Iterable[Flight | FlightFile | str | os.PathLike], client=None, *,
               sweep: Mapping[str, Sequence] | None = None, **kwargs):
     """Plan many flights, with Dask when ``client`` is given, and return a pandas DataFrame,
     one row a flight (a flight per combination of ``sweep``), in the order given.
 
-    ``flights``: :class:`~fuelplan.Flight` objects or flight-file paths (a file's
-    ``[[updates]]`` and ``departure_weight`` are applied). ``client``: a
+    ``flights``: :class:`~fuelplan.Flight` or :class:`~fuelplan.FlightFile` objects or
+    flight-file paths (a file's ``[[updates]]`` and ``departure_weight`` are applied). ``client``: a
     ``dask.distributed.Client``; None plans in this process. ``sweep``: as a SPEC's
     ``[sweep]``, e.g. ``{"landing_weight": [10800.0, 11700.0]}``. A failing flight gives a
     row with ``status = "error"``; see :data:`COLUMNS` and the module docstring for the
@@ -476,110 +480,79 @@ def plan_many(flights: Iterable[Flight | str | os.PathLike], client=None, *,
     cases: list[Case] = []
     for item in flights:
         if isinstance(item, Flight):
-            cases += _case_rows(item.title, item, "", checked)
-            continue
-        try:
-            flight, error = load_flight(item), ""
-        except FuelplanError as exc:
-            flight, error = None, str(exc)
-        cases += _case_rows(str(item), flight, error, checked)
+            cases += _case_rows(item.title, FlightFile(item), "", checked)
+        elif isinstance(item, FlightFile):
+            cases += _case_rows(item.source or item.flight.title, item, "", checked)
+        else:
+            cases += _case_rows(str(item), *_load(item), checked)
     return plan_cases(cases, client, **kwargs)
 
 
-# ----------------------------------------------------------------------------- the command
+# ----------------------------------------------------------------------------- a SPEC's run
 
-def _write(frame, out: str | None) -> None:
-    if out is None:
-        frame.to_csv(sys.stdout, index=False)
-    elif out.endswith(".parquet"):
-        frame.to_parquet(out, index=False)
-    else:
-        frame.to_csv(out, index=False)
+@dataclass(frozen=True)
+class BatchRun:
+    """A SPEC planned: the rows, and how (for the summary)."""
+
+    rows: Any                 #: pandas.DataFrame, one row a case (COLUMNS)
+    wall_s: float             #: s, from the first flight file read to the last row
+    how: str                  #: "in-process", "LocalCluster of N worker processes", "scheduler ADDRESS"
+    tasks: int
+
+    @property
+    def cases(self) -> int:
+        return len(self.rows)
+
+    @property
+    def failures(self) -> int:
+        return int((self.rows["status"] != "ok").sum())
 
 
-def run_spec(spec_path: str | Path, *, workers: int | None = None, scheduler: str | None = None,
-             out: str | None = None, progress: bool | None = None) -> int:
-    """``fuelplan batch``: check the SPEC, plan it, write the rows, print the summary."""
-    if out is not None and not (out.endswith(".parquet") or out.endswith(".csv")):
-        raise FlightInputError(f"--out: {out!r} should end in .parquet or .csv")
-    if workers is not None and workers < 1:
+def default_workers() -> int:
+    """One worker a core this process may use."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover
+        return os.cpu_count() or 1
+
+
+def run_spec(spec: Spec, *, workers: int | None = None, scheduler: str | None = None,
+             progress: bool | None = None) -> BatchRun:
+    """Plan a checked SPEC: on the cluster at ``scheduler`` (left as it is), else on a
+    LocalCluster of ``workers`` processes (default one a core) started and shut down here,
+    unless the batch is too small to gain from one (module docstring): then in-process."""
+    if workers is not None and (isinstance(workers, bool) or workers < 1):
         raise FlightInputError(f"--workers: {workers} should be at least 1")
-    if out is not None and out.endswith(".parquet"):
-        try:
-            import pyarrow  # noqa: F401
-        except ImportError:
-            raise FuelplanError("--out: Parquet needs pyarrow (pip install 'fuelplan[batch]')") from None
-    import pandas  # noqa: F401  (imported before the clock starts)
-
-    spec = load_spec(spec_path)
+    require("pandas", "batch", "batch planning")  # imported before the clock starts
     t0 = time.perf_counter()
     cases = spec_cases(spec)
-    if workers is not None:
-        nworkers = workers
-    elif hasattr(os, "sched_getaffinity"):
-        nworkers = len(os.sched_getaffinity(0))
-    else:  # pragma: no cover
-        nworkers = os.cpu_count() or 1
+    nworkers = workers if workers is not None else default_workers()
     total = sum(_case_seconds(c) for c in cases)
     stats: dict = {}
     cluster = client = None
     how = "in-process"
     try:
         if scheduler is not None or total * (1.0 - 1.0 / nworkers) >= LOCAL_CLUSTER_SECONDS:
-            try:
-                from distributed import Client, LocalCluster
-            except ImportError:
-                raise FuelplanError("batch: a cluster needs dask.distributed "
-                                    "(pip install 'fuelplan[batch]')") from None
+            distributed = require("distributed", "batch", "batch planning on Dask")
             if scheduler is not None:
                 try:
-                    client = Client(scheduler)
+                    client = distributed.Client(scheduler)
                 except (OSError, TimeoutError, ValueError) as exc:
                     raise FuelplanError(f"--scheduler: no cluster at {scheduler!r}: {exc}") from None
                 how = f"scheduler {scheduler}"
             else:
                 import logging
 
-                cluster = LocalCluster(n_workers=nworkers, threads_per_worker=1, processes=True,
-                                       dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR)
-                client = Client(cluster)
+                cluster = distributed.LocalCluster(
+                    n_workers=nworkers, threads_per_worker=1, processes=True,
+                    dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR)
+                client = distributed.Client(cluster)
                 how = f"LocalCluster of {nworkers} worker processes"
-        frame = plan_cases(cases, client, progress=progress, stats=stats,
-                           min_cluster_seconds=0.0 if client is not None else MIN_CLUSTER_SECONDS)
+        rows = plan_cases(cases, client, progress=progress, stats=stats,
+                          min_cluster_seconds=0.0 if client is not None else MIN_CLUSTER_SECONDS)
     finally:
         if client is not None:
             client.close()
         if cluster is not None:
             cluster.close()
-    wall = time.perf_counter() - t0
-    _write(frame, out)
-    failures = int((frame["status"] != "ok").sum())
-    n = len(frame)
-    print(f"fuelplan batch: {n} cases, {failures} failed, {wall:.2f} s wall, "
-          f"{n / wall if wall > 0 else float('inf'):.1f} plans/s ({how}, {stats.get('tasks', 0)} tasks)"
-          + (f"; results in {out}" if out else ""), file=sys.stderr)
-    return 0
-
-
-def _cmd_batch(args) -> int:
-    return run_spec(args.spec, workers=args.workers, scheduler=args.scheduler, out=args.out)
-
-
-def add_parser(sub) -> None:
-    """Register ``fuelplan batch`` on the command line's subparsers."""
-    p = sub.add_parser(
-        "batch", help="plan the cases of a SPEC file on Dask (many flights, sweeps)",
-        description="Plan every case of a SPEC (TOML: flights = [paths or globs], an optional "
-        "[sweep] of landing_weight (lb), service_ceiling (ft), mode, altitude_nodes, velocity_nodes, "
-        "distance_nodes lists, planned as a product) on a Dask cluster; one row a case, in SPEC "
-        "order, with fuel_lb (lb), time_min (min), departure_weight (lb), iop, iflag, status, error. "
-        "A summary (cases, failures, wall time in s, plans per second) goes to standard error.")
-    p.add_argument("spec", help="the SPEC file (TOML)")
-    p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help="worker processes of the LocalCluster (default: one per core; "
-                   "ignored with --scheduler)")
-    p.add_argument("--scheduler", metavar="ADDRESS",
-                   help="use the running cluster at ADDRESS (e.g. tcp://HOST:8786) instead of starting one")
-    p.add_argument("--out", metavar="FILE",
-                   help="write the rows to FILE.parquet or FILE.csv (default: CSV on standard output)")
-    p.set_defaults(func=_cmd_batch)
+    return BatchRun(rows, time.perf_counter() - t0, how, stats.get("tasks", 0))

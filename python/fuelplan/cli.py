@@ -1,6 +1,6 @@
 """The command line: ``fuelplan replay`` (the default), ``apple2``, ``plan``, ``tables``,
 ``compare-methods``, ``fit-ridge``, ``winds``, ``log``, ``review``, ``adapt``, ``energy-state``,
-``tradeoff``.
+``tradeoff``, ``batch``.
 
 Every command is a ``_cmd_*`` function here and a parser in :func:`build_parser`; it calls the
 model (flight.py, section7.py, ...), then prints through report.py (text) or export.py
@@ -433,6 +433,23 @@ def _add_logbook_parsers(sub) -> None:
     p.set_defaults(func=_cmd_adapt)
 
 
+def _cmd_batch(args) -> int:
+    from . import batch, export, report
+    from .errors import FlightInputError
+
+    if args.out is not None and Path(args.out).suffix not in export.BATCH_SUFFIXES:
+        raise FlightInputError(f"--out: {args.out!r} should end in "
+                               + " or ".join(export.BATCH_SUFFIXES))
+    spec = batch.load_spec(args.spec)  # checked whole before anything starts
+    run = batch.run_spec(spec, workers=args.workers, scheduler=args.scheduler)
+    if args.out is None:
+        print(export.batch_csv(run.rows), end="")
+    else:
+        export.write_batch_rows(run.rows, args.out)
+    print(report.batch_summary(run) + (f"; rows in {args.out}" if args.out else ""), file=sys.stderr)
+    return 0
+
+
 def _plane(text: str) -> tuple[int, int]:
     """--plane NKxNP (or N for N x N): the restricted-move plane of Section 7, in nodes."""
     try:
@@ -808,9 +825,25 @@ def build_parser() -> argparse.ArgumentParser:
                    help="draw fuel against time to FILE (.png or .svg; needs fuelplan[plot]), cf. AIAA 75-1124 Fig. 9")
     p.set_defaults(func=_cmd_tradeoff)
 
-    from .batch import add_parser as add_batch_parser  # batch (issue 14)
-
-    add_batch_parser(sub)
+    p = sub.add_parser(
+        "batch", help="plan the cases of a SPEC file on Dask: many flights, sweeps (issue 14)",
+        description="Plan every case of a SPEC (TOML: flights = [paths, globs or directories], an "
+        "optional [sweep] of lists of landing_weight (lb), service_ceiling (ft), mode, "
+        "altitude_nodes, velocity_nodes, distance_nodes, planned as a product) on a Dask cluster. "
+        "One row a case, in SPEC order: case, flight, the swept keys, fuel_lb (lb), time_min "
+        "(min), departure_weight (lb), iop, iflag, burn_evaluations, mtow_exceeded, status, "
+        "error. A summary (cases, failures, wall time in s, plans per second) goes to standard "
+        "error. Needs fuelplan[batch].")
+    p.add_argument("spec", help="the SPEC file (TOML)")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="worker processes of the LocalCluster (default: one per core; ignored "
+                   "with --scheduler)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="use the running cluster at ADDRESS (e.g. tcp://HOST:8786), left as it "
+                   "is, instead of starting one")
+    p.add_argument("--out", metavar="FILE",
+                   help="write the rows to FILE.parquet or FILE.csv (default: CSV on standard output)")
+    p.set_defaults(func=_cmd_batch)
     return parser
 
 

@@ -19,7 +19,8 @@ from .turbojet_fit import accuracy_pct as _pct, summary as _summary
 
 __all__ = ["plan_json", "plan_csv", "restricted_json", "restricted_csv", "method_comparison_json",
            "ridge_toml", "review_json", "performance_json", "turbojet_toml", "aircraft_comparison_json",
-           "procedures_json", "navlog_json", "navlog_csv"]
+           "procedures_json", "navlog_json", "navlog_csv",
+           "batch_csv", "write_batch_rows", "BATCH_SUFFIXES"]
 
 COLUMNS = ["node", "distance_nmi", "altitude_node", "velocity_node", "density_altitude_ft",
            "pressure_altitude_ft", "tas_kt", "weight_lb", "iop", "iflag", "segment_burn_lb",
@@ -320,3 +321,29 @@ def tradeoff_json(t) -> list:
     """``fuelplan tradeoff --json``: one object a plan, {cost_index (lb/h), fuel_lb, time_min}."""
     return [{"cost_index": p.cost_index, "fuel_lb": p.fuel_lb, "time_min": p.time_min} for p in t.points]
 
+
+# ---- batch rows (issue 14) ------------------------------------------------------------------
+
+#: The files ``fuelplan batch --out`` writes.
+BATCH_SUFFIXES = (".parquet", ".csv")
+
+
+def batch_csv(rows) -> str:
+    """A batch's rows (a DataFrame, python/fuelplan/batch.py's columns) as CSV text; the
+    numbers as Python writes them (repr), so that they read back exactly."""
+    return rows.to_csv(index=False, lineterminator="\n")
+
+
+def write_batch_rows(rows, path) -> None:
+    """Write a batch's rows to ``path``: Parquet (pyarrow, the ``batch`` extra) or CSV, by
+    its suffix."""
+    from pathlib import Path
+
+    from ._extras import require
+
+    path = Path(path)
+    if path.suffix == ".parquet":
+        require("pyarrow", "batch", "--out FILE.parquet")
+        rows.to_parquet(path, index=False)
+    else:
+        path.write_text(batch_csv(rows))

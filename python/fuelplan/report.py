@@ -510,3 +510,10 @@ def assumed_mode_note(source) -> str:
     return (f"note: {source} names no mode: planned in report mode (the report's text), in the report's "
             "units: altitudes density altitude ft, temperatures F, headings magnetic courses, variation "
             "west-positive (magnetic = true + variation), speeds TAS kt, weights lb")
+
+
+def batch_summary(run) -> str:
+    """The line ``fuelplan batch`` ends with: cases, failures, wall time (s), plans per second."""
+    rate = run.cases / run.wall_s if run.wall_s > 0 else float("inf")
+    return (f"fuelplan batch: {run.cases} cases, {run.failures} failed, {run.wall_s:.2f} s wall, "
+            f"{rate:.1f} plans/s ({run.how}, {run.tasks} tasks)")
