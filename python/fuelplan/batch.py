@@ -31,8 +31,8 @@ more); on the command line without ``--scheduler``, when starting a LocalCluster
 2 s on the 2-core machine of docs/performance.md) would cost more than it saves,
 ``T * (1 - 1/W) < 2 s`` (so ``--workers 1`` always plans in-process).
 
-Results (:data:`COLUMNS`): ``case`` (0-based, SPEC order), ``flight`` (the file, relative to
-the SPEC, or the flight's title), one column per swept key, ``fuel_lb`` (W(1,1,1) less the
+Results (:data:`COLUMNS`): ``case`` (0-based, SPEC order), ``flight`` (the file as the SPEC
+names it: absolute where the SPEC's entry is, else relative to the SPEC; a Flight's title), one column per swept key, ``fuel_lb`` (W(1,1,1) less the
 landing weight W(1,1,P), lb), ``time_min`` (the optimum path's flight time, min),
 ``departure_weight`` (W(1,1,1), lb), ``iop`` and ``iflag`` (IOP and IFLAG along the optimum
 path, nodes 1..P-1, as one string of space-separated integers), ``burn_evaluations``,
@@ -130,7 +130,7 @@ SWEEP_KEYS: dict[str, SweepKey] = {
 #: Keys the issue names that fuelplan cannot sweep yet, and why.
 NOT_YET = {
     "cost_index": "fuelplan has no cost index yet (issue 10)",
-    "bulletins": "fuelplan reads no forecast bulletins yet",
+    "bulletins": "fuelplan decodes FB bulletins (fuelplan winds) but puts none on a flight's waypoints yet",
 }
 
 
@@ -406,8 +406,8 @@ def _workers(client) -> int:
     return max(1, sum(client.nthreads().values()))
 
 
-def plan_cases(cases: Sequence[Case], client=None, *, progress: bool | None = None, min_cluster_seconds: float = MIN_CLUSTER_SECONDS,
-               stats: dict | None = None):
+def plan_cases(cases: Sequence[Case], client=None, *, progress: bool | None = None,
+               min_cluster_seconds: float = MIN_CLUSTER_SECONDS, stats: dict | None = None):
     """Plan ``cases`` and return a DataFrame, one row a case, in the order given.
 
     With ``client`` (a ``dask.distributed.Client``) the grouped tasks run on its cluster,
@@ -442,7 +442,12 @@ def plan_cases(cases: Sequence[Case], client=None, *, progress: bool | None = No
             results = _fetch(client, [f for f in done if f.status == "finished"])
             for future in done:
                 chunk = index[future.key]
-                result = results.get(future.key) if future.status == "finished" else future.exception()
+                if future.status == "finished":
+                    result = results.get(future.key)
+                elif future.status == "error":
+                    result = future.exception()
+                else:  # cancelled, or lost with the client's connection
+                    result = RuntimeError(f"the task was {future.status}")
                 if isinstance(result, BaseException) or result is None:
                     # a task whose worker kept dying (KilledWorker), or whose result was lost
                     failed_tasks += 1
