@@ -7,7 +7,8 @@ each planned by a plain loop in one process (``fuelplan.plan`` per case), by
 ``fuelplan.plan_many`` in this process (no cluster), and by ``plan_many`` on a LocalCluster
 of 1 and of 2 worker processes (started before the clock, warmed with a first batch); the
 repetitions are interleaved (loop, in-process, 1 worker, 2 workers, loop, ...) so that a
-change of the machine's load falls on all of them; the median wall time of each is kept.
+change of the machine's load falls on all of them; the best wall time of each is kept (the
+repetition least disturbed by other work on the shared machine), the median shown beside.
 Also ``fuelplan batch`` end to end (a subprocess: imports, SPEC, cluster or not, Parquet).
 
     python benchmarks/batch.py            # writes its section of docs/performance.md
@@ -91,7 +92,9 @@ def measure(name, flight, weights, clients, reps):
     busy0, _ = cpu_jiffies()
     own0 = os.times()
     t0 = time.perf_counter()
+    loads = []
     for r in range(reps):
+        loads.append(os.getloadavg()[0])
         for way, fn in ways.items():
             t = time.perf_counter()
             fn()
@@ -108,9 +111,12 @@ def measure(name, flight, weights, clients, reps):
     n = len(weights)
     out = {"name": name, "cases": n, "reps": reps, "elapsed_s": elapsed, "tasks": tasks,
            "machine_cpu_s": machine_cpu, "own_cpu_s": sum(own1[:4]) - sum(own0[:4]),
+           "best_s": {w: float(np.min(t)) for w, t in times.items()},
            "median_s": {w: float(np.median(t)) for w, t in times.items()},
-           "all_s": times}
-    out["plans_per_s"] = {w: n / s for w, s in out["median_s"].items()}
+           "all_s": times, "loads": loads}
+    # the best of the repetitions: the one least disturbed by the other engineers' work
+    out["plans_per_s"] = {w: n / s for w, s in out["best_s"].items()}
+    out["median_plans_per_s"] = {w: n / s for w, s in out["median_s"].items()}
     from fuelplan.batch import estimate_seconds
 
     out["estimated_s"] = n * estimate_seconds(flight.m, flight.n, int(flight.distance_nodes))
@@ -151,17 +157,26 @@ def render(res) -> str:
         way = "2 workers" if p["2 workers"] >= p["in-process"] else "in-process"
         r = best / p["loop"]
         L.append(f"| {b['label']}: the batch at least {TARGETS['batch_over_loop']}x the plain loop | "
-                 f"{r:.2f}x ({way}; in-process {p['in-process'] / p['loop']:.2f}x) | "
+                 f"{r:.2f}x ({way}; in-process {p['in-process'] / p['loop']:.2f}x, 1 worker "
+                 f"{p['1 worker'] / p['loop']:.2f}x, 2 workers {p['2 workers'] / p['loop']:.2f}x) | "
                  f"**{'met' if r >= TARGETS['batch_over_loop'] else 'not met'}** |")
-    L += ["", "Plans per second (median wall time of the repetitions in brackets):", "",
+    busy = max(b["machine_cpu_s"] / (b["elapsed_s"] * res["cpus"]) for b in res["batches"])
+    if busy > 0.9 and min(min(b["loads"]) for b in res["batches"]) > 1.0:
+        L += ["", f"**Measured on a busy machine**: the 1-minute load stayed above 1 and the machine's "
+              f"CPU seconds reached {busy:.0%} of the core-seconds available, most of them other "
+              "engineers' work; a second worker then finds no free core, so the ratios to 1 worker say "
+              "little about scaling. Run `python benchmarks/batch.py` again on a quiet machine."]
+    L += ["", "Plans per second, from the best of the repetitions (its wall time, and the median "
+          "wall time, in brackets):", "",
           "| batch | cases | plain loop | plan_many in-process | 1 worker | 2 workers | "
-          "2 workers / 1 worker | CPU s of the machine during the run |",
-          "|---|---|---|---|---|---|---|---|"]
+          "2 workers / 1 worker | 1-min load at each repetition | CPU s of the machine during the run |",
+          "|---|---|---|---|---|---|---|---|---|"]
     for b in res["batches"]:
-        p, s = b["plans_per_s"], b["median_s"]
-        cell = lambda w: f"{p[w]:,.1f} ({s[w]:.3f} s)"  # noqa: E731
+        p, s, med = b["plans_per_s"], b["best_s"], b["median_s"]
+        cell = lambda w: f"{p[w]:,.1f} ({s[w]:.3f} s; {med[w]:.3f} s)"  # noqa: E731
         L.append(f"| {b['label']} | {b['cases']} | {cell('loop')} | {cell('in-process')} | "
                  f"{cell('1 worker')} | {cell('2 workers')} | {p['2 workers'] / p['1 worker']:.2f}x | "
+                 + " ".join(f"{x:.2f}" for x in b["loads"]) + " | "
                  f"{b['machine_cpu_s']:.0f} of {b['elapsed_s'] * res['cpus']:.0f} core-s |")
     L += ["", "The grouping's cost estimate against the plain loop's time: "
           + ", ".join(f"{b['label']} {b['estimated_s']:.2f} s estimated, {b['median_s']['loop']:.2f} s "
@@ -171,8 +186,8 @@ def render(res) -> str:
           f"({res['startup_s']['1']:.2f} s for 1 worker, {res['startup_s']['2']:.2f} s for 2) and "
           "warmed before the clock; every batch's rows were checked equal to the in-process rows "
           "first. The grouping (python/fuelplan/batch.py) made "
-          + ", ".join(f"{t['tasks']} tasks of the {t['label']} batch on {t['workers']} worker(s)"
-                      for t in res["tasks"]) + ". "
+          + ", ".join(f"{t['tasks']} tasks of the {t['label']} batch on {t['workers']} "
+                      f"worker{'s' if t['workers'] > 1 else ''}" for t in res["tasks"]) + ". "
           "The machine's CPU seconds count every process (ours, the workers, and other "
           "engineers'); a ratio of those to the core-seconds available near 1 means the run "
           "had the two cores to itself only if our own work accounts for them.", ""]
@@ -198,11 +213,11 @@ def main(argv=None) -> int:
     logging.getLogger("distributed").setLevel(logging.WARNING)
     ap = argparse.ArgumentParser(description="fuelplan batch benchmarks (issue 14)")
     ap.add_argument("--quick", action="store_true", help="fewer cases and repetitions; writes nothing")
-    ap.add_argument("--reps", type=int, default=None, help="repetitions of each way (default 3, quick 1)")
+    ap.add_argument("--reps", type=int, default=None, help="repetitions of each way (default 5, quick 1)")
     ap.add_argument("--output", type=Path, default=None,
                     help="markdown file whose section to write (default docs/performance.md; --quick: none)")
     args = ap.parse_args(argv)
-    reps = args.reps or (1 if args.quick else 3)
+    reps = args.reps or (1 if args.quick else 5)
     n_small, n_dense = (500, 6) if args.quick else (2000, 20)
     res = {"date": time.strftime("%Y-%m-%d %H:%M %Z"), "load_start": load(), "reps": reps,
            "cpus": len(os.sched_getaffinity(0))}
