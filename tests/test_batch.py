@@ -170,6 +170,19 @@ def test_a_failed_task_gives_error_rows_and_the_batch_goes_on(threads_client, mo
     assert frame["departure_weight"][2] == fuelplan.plan(flights[2]).departure_weight
 
 
+def test_cost_index_sweep_equals_plans_one_by_one(threads_client):
+    flight = load_flight(FLIGHTS / "appendix_d.toml")
+    indices = [0.0, 300.0, 1500.0]
+    frame = batch.plan_many([flight], threads_client, sweep={"cost_index": indices},
+                            min_cluster_seconds=0.0)
+    assert list(frame["cost_index"]) == indices and list(frame["status"]) == ["ok"] * 3
+    for row, ci in zip(frame.itertuples(), indices):
+        p = fuelplan.plan(dataclasses.replace(flight, cost_index=ci))
+        assert (row.fuel_lb, row.time_min, row.iop) == (p.fuel, p.time_min, " ".join(map(str, p.iop_path)))
+    # minimising fuel + CI x time: a dearer hour never buys a longer flight (AIAA 75-1124 Fig. 9)
+    assert frame["time_min"].is_monotonic_decreasing and frame["fuel_lb"].is_monotonic_increasing
+
+
 def test_small_batch_with_a_client_plans_in_process(threads_client):
     stats = {}
     frame = batch.plan_many([load_flight(FLIGHTS / "appendix_d.toml")], threads_client, stats=stats)
@@ -187,7 +200,8 @@ BAD_SPECS = [
     ('flights = ["F"]\n[sweep]\n', r"^sweep: empty"),
     ('flights = ["F"]\n[sweep]\nlanding_weight = []\n', r"^sweep.landing_weight: an empty list"),
     ('flights = ["F"]\n[sweep]\nwind = [1.0]\n', r"^sweep.wind: unknown key"),
-    ('flights = ["F"]\n[sweep]\ncost_index = [0.0, 300.0]\n', r"^sweep.cost_index: not supported yet"),
+    ('flights = ["F"]\n[sweep]\ncost_index = [0.0, -300.0]\n', r"^sweep.cost_index\[1\]: -300.0 must not be negative"),
+    ('flights = ["F"]\n[sweep]\nbulletins = ["fb.txt"]\n', r"^sweep.bulletins: not supported yet"),
     ('flights = ["F"]\n[sweep]\nlanding_weight = [11000.0, "heavy"]\n',
      r"^sweep.landing_weight\[1\]: 'heavy' is not a number"),
     ('flights = ["F"]\n[sweep]\nlanding_weight = 11000.0\n', r"^sweep.landing_weight: 11000.0 should be a list"),

@@ -87,6 +87,14 @@ def _number(key: str, value, positive: bool = True) -> float:
     return float(value)
 
 
+def _nonnegative(key: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise FlightInputError(f"{key}: {value!r} is not a finite number")
+    if value < 0:
+        raise FlightInputError(f"{key}: {value!r} must not be negative")
+    return float(value)
+
+
 def _count(key: str, value) -> int:
     if isinstance(value, bool) or not isinstance(value, int):
         raise FlightInputError(f"{key}: {value!r} is not a count")
@@ -122,6 +130,7 @@ SWEEP_KEYS: dict[str, SweepKey] = {
     "landing_weight": SweepKey(_number, _field("landing_weight"), "lb"),
     "service_ceiling": SweepKey(_number, _field("service_ceiling"), "ft"),
     "mode": SweepKey(_mode, _field("mode"), ""),
+    "cost_index": SweepKey(_nonnegative, _field("cost_index"), "lb/h"),  # issue 10
     "altitude_nodes": SweepKey(_count, _field("altitude_nodes"), "count M"),
     "velocity_nodes": SweepKey(_count, _field("velocity_nodes"), "count N"),
     "distance_nodes": SweepKey(_count, _field("distance_nodes"), "count P"),
@@ -129,7 +138,6 @@ SWEEP_KEYS: dict[str, SweepKey] = {
 
 #: Keys the issue names that fuelplan cannot sweep yet, and why.
 NOT_YET = {
-    "cost_index": "fuelplan has no cost index yet (issue 10)",
     "bulletins": "fuelplan decodes FB bulletins (fuelplan winds) but puts none on a flight's waypoints yet",
 }
 

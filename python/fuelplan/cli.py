@@ -828,7 +828,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "batch", help="plan the cases of a SPEC file on Dask: many flights, sweeps (issue 14)",
         description="Plan every case of a SPEC (TOML: flights = [paths, globs or directories], an "
-        "optional [sweep] of lists of landing_weight (lb), service_ceiling (ft), mode, "
+        "optional [sweep] of lists of landing_weight (lb), cost_index (lb/h), service_ceiling (ft), mode, "
         "altitude_nodes, velocity_nodes, distance_nodes, planned as a product) on a Dask cluster. "
         "One row a case, in SPEC order: case, flight, the swept keys, fuel_lb (lb), time_min "
         "(min), departure_weight (lb), iop, iflag, burn_evaluations, mtow_exceeded, status, "
