@@ -32,7 +32,8 @@ module fuelplan_api
   ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
   public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit, path_speeds
   ! Issue 12 (the standard procedures of Franco et al.): the block at the end of this file.
-  public :: procedure_columns, procedure_results, procedure_speeds, procedure_climb, procedure_climb_optimize, &
+  public :: procedure_columns, procedure_results, procedure_speeds, procedure_point, procedure_climb, &
+    procedure_climb_optimize, &
     procedure_climb_optimum, procedure_descent, procedure_descent_optimize, procedure_descent_optimum, &
     procedure_cruise, procedure_cruise_optimum, procedure_cruise_dp
   public :: energy_state, energy_state_size, energy_state_name  ! issue 10 (block at the end)
@@ -577,7 +578,7 @@ contains
 
   ! ---------------------------------------------------------------------------------------
   ! Issue 12: the standard procedures of Franco, Valenzuela and Rivas and their optima
-  ! (fortran/procedures.f90), for the polar jet; SI throughout: weights N, altitudes m,
+  ! (fortran/procedures.f90), for the polar jet and the report's turboprop (F-105); SI throughout: weights N, altitudes m,
   ! speeds m/s (CAS where named cas, else TAS), distances m, times s. A profile prof is
   ! (rows, procedure_columns()): t, x, h, V, m, gamma, rating, Mach, CAS; np rows are filled.
   ! res has procedure_results() entries, named in fortran/procedures.f90 for each routine.
@@ -632,7 +633,7 @@ contains
   !> The checks every procedure shares: a polar jet, sizes, a positive weight, altitudes in the
   !> ISA's 0 to 20 km.
   subroutine procedure_check(engine, ac, w, alts, prof, res, status, message)
-    use fp_aircraft, only: ENGINE_POLAR_JET
+    use fp_aircraft, only: ENGINE_POLAR_JET, ENGINE_TURBOPROP
     use fp_status, only: FP_ERR_AIRCRAFT
     use fp_procedures, only: NCOL, NRES
     integer, intent(in) :: engine
@@ -641,9 +642,11 @@ contains
     character(len=MSG_LEN), intent(out) :: message
     call check_aircraft(engine, ac, status, message)
     if (status /= FP_OK) return
-    if (engine /= ENGINE_POLAR_JET) then
-      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the procedures need the polar jet model (a &
-        &maximum thrust T_M(V, h) and a drag polar)'); return
+    ! FIDELITY F-109: the polar jet, and the report's turboprop through F-105's maximum thrust;
+    ! the turbojet and piston forms have no maximum-thrust law derived
+    if (engine /= ENGINE_POLAR_JET .and. engine /= ENGINE_TURBOPROP) then
+      call set_error(status, message, FP_ERR_AIRCRAFT, 'engine: the procedures need a maximum thrust T_M(V, h): &
+        &the polar jet, or the report''s turboprop (F-105); none is derived for the turbojet or piston form'); return
     end if
     if (size(prof, 2) /= NCOL .or. size(res) /= NRES) then
       call set_error(status, message, FP_ERR_SIZE, 'procedure arrays: prof needs procedure_columns() columns, &
@@ -656,6 +659,40 @@ contains
       call set_error(status, message, FP_ERR_VALUE, 'altitude: must be 0 to 20,000 m (the ISA)'); return
     end if
   end subroutine procedure_check
+
+  !> The procedures' model at points (FIDELITY F-105, F-106): at ISA altitudes h (m), TAS v
+  !> (m/s), weight w (N) and rating: the thrust pi T_M (N), drag (N), fuel flow at that thrust
+  !> (kg/s) and the maximum thrust T_M (N); also the flow (kg/s) at the given thrusts fn (N).
+  subroutine procedure_point(engine, ac, w, h, v, rating, fn, thrust, drag, flow, tmax, flow_at, status, message)
+    use fp_jet_model, only: G0
+    use fp_procedures, only: forces, fuel_flow, NCOL, NRES
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(:), w, h(:), v(:), rating, fn(:)
+    real(dp), intent(inout) :: thrust(:), drag(:), flow(:), tmax(:), flow_at(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    real(dp) :: dummy(0, NCOL), r(NRES), c
+    integer :: i
+    logical :: ok
+    call procedure_check(engine, ac, w, h, dummy, r, status, message)
+    if (status /= FP_OK) return
+    if (any([size(v), size(fn), size(thrust), size(drag), size(flow), size(tmax), size(flow_at)] /= size(h))) then
+      call set_error(status, message, FP_ERR_SIZE, 'procedure_point: arrays of different sizes'); return
+    end if
+    if (.not. (rating >= 0.0_dp .and. rating <= 1.0_dp)) then
+      call set_error(status, message, FP_ERR_VALUE, 'rating: the thrust fraction pi must be in [0, 1]'); return
+    end if
+    do i = 1, size(h)
+      if (.not. (v(i) > 0.0_dp .and. fn(i) >= 0.0_dp)) then
+        call set_error(status, message, FP_ERR_VALUE, 'speed, thrust: need v > 0 m/s and fn >= 0 N'); return
+      end if
+      call forces(engine, ac, h(i), v(i), w / G0, rating, thrust(i), drag(i), c, tmax(i), ok, flow(i))
+      if (.not. ok) then
+        call set_error(status, message, FP_ERR_VALUE, 'speed: beyond the procedures'' Mach limit 0.98'); return
+      end if
+      flow_at(i) = fuel_flow(engine, ac, h(i), v(i), fn(i), c)
+    end do
+  end subroutine procedure_point
 
   !> Initial and final TAS (m/s) of a climb (CAS cas_i at h_i, Mach mach_f at h_f) or of a
   !> descent (Mach mach_i at h_i, CAS cas_f at h_f).
@@ -709,7 +746,7 @@ contains
     if (.not. (cas_c > 0.0_dp .and. mach_c > 0.0_dp .and. mach_c < 1.0_dp)) then
       call set_error(status, message, FP_ERR_VALUE, 'cas_c, mach_c: must be positive, mach_c below 1'); return
     end if
-    call climb_procedure(ac, w_i / G0, h_i, v_i, h_f, v_f, rating, cas_c, mach_c, prof, np, res, status, message)
+    call climb_procedure(engine, ac, w_i / G0, h_i, v_i, h_f, v_f, rating, cas_c, mach_c, prof, np, res, status, message)
   end subroutine procedure_climb
 
   subroutine check_rating(rating, status, message)
@@ -742,7 +779,7 @@ contains
     if (.not. (mach_hi < 1.0_dp)) then
       call set_error(status, message, FP_ERR_VALUE, 'mach_hi: must be below 1'); return
     end if
-    call climb_optimize(ac, w_i / G0, h_i, v_i, h_f, v_f, rating, cas_lo, cas_hi, mach_lo, mach_hi, res, &
+    call climb_optimize(engine, ac, w_i / G0, h_i, v_i, h_f, v_f, rating, cas_lo, cas_hi, mach_lo, mach_hi, res, &
       status, message)
   end subroutine procedure_climb_optimize
 
@@ -763,7 +800,7 @@ contains
     if (status == FP_OK) call end_speeds(.false., h_i, cas_i, h_f, mach_f, v_i, v_f, status, message)
     if (status == FP_OK) call check_rating(rating, status, message)
     if (status /= FP_OK) return
-    call climb_energy_state(ac, w_i / G0, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
+    call climb_energy_state(engine, ac, w_i / G0, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
   end subroutine procedure_climb_optimum
 
   !> Section 4.3's constant-CAS unpowered descent at weight w (N) from Mach mach_i at h_i to
@@ -781,7 +818,7 @@ contains
     call procedure_check(engine, ac, w, [h_i, h_f], prof, res, status, message)
     if (status == FP_OK) call end_speeds(.true., h_i, mach_i, h_f, cas_f, v_i, v_f, status, message)
     if (status /= FP_OK) return
-    call descent_procedure(ac, w / G0, h_i, v_i, h_f, v_f, cas_d, prof, np, res, status, message)
+    call descent_procedure(engine, ac, w / G0, h_i, v_i, h_f, v_f, cas_d, prof, np, res, status, message)
   end subroutine procedure_descent
 
   !> (9)-(10): the descent CAS in [cas_lo, cas_hi] (m/s) of greatest range. res: range (m),
@@ -799,7 +836,7 @@ contains
     call procedure_check(engine, ac, w, [h_i, h_f], dummy, res, status, message)
     if (status == FP_OK) call end_speeds(.true., h_i, mach_i, h_f, cas_f, v_i, v_f, status, message)
     if (status /= FP_OK) return
-    call descent_optimize(ac, w / G0, h_i, v_i, h_f, v_f, cas_lo, cas_hi, res, status, message)
+    call descent_optimize(engine, ac, w / G0, h_i, v_i, h_f, v_f, cas_lo, cas_hi, res, status, message)
   end subroutine procedure_descent_optimize
 
   !> The maximum-range unpowered descent by the energy state (F-93). res: 0, time (s), range
@@ -817,7 +854,7 @@ contains
     call procedure_check(engine, ac, w, [h_i, h_f], prof, res, status, message)
     if (status == FP_OK) call end_speeds(.true., h_i, mach_i, h_f, cas_f, v_i, v_f, status, message)
     if (status /= FP_OK) return
-    call descent_energy_state(ac, w / G0, h_i, v_i, h_f, v_f, prof, np, res, status, message)
+    call descent_energy_state(engine, ac, w / G0, h_i, v_i, h_f, v_f, prof, np, res, status, message)
   end subroutine procedure_descent_optimum
 
   !> Section 4.2's constant-Mach cruise at altitude h (m) from TAS v_i to v_f (m/s) over x_f (m)
@@ -835,7 +872,7 @@ contains
     np = 0
     call procedure_check(engine, ac, w_i, [h], prof, res, status, message)
     if (status /= FP_OK) return
-    call cruise_procedure(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+    call cruise_procedure(engine, ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
   end subroutine procedure_cruise
 
   !> The minimum-fuel cruise with the same ends and time: bang-singular-bang (F-94). res: fuel
@@ -853,7 +890,7 @@ contains
     np = 0
     call procedure_check(engine, ac, w_i, [h], prof, res, status, message)
     if (status /= FP_OK) return
-    call cruise_optimum(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+    call cruise_optimum(engine, ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
   end subroutine procedure_cruise_optimum
   !> The cruise's dynamic program over speed with the cost index searched for t_f (F-94's
   !> check): nstage equal stages, speeds v_lo to v_hi in steps dv (m/s; v_i, v_f on the grid).
@@ -870,7 +907,7 @@ contains
     np = 0
     call procedure_check(engine, ac, w_i, [h], prof, res, status, message)
     if (status /= FP_OK) return
-    call cruise_dynamic_program(ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
+    call cruise_dynamic_program(engine, ac, w_i / G0, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
       prof, np, res, status, message)
   end subroutine procedure_cruise_dp
 

@@ -14,7 +14,7 @@ module fp_fuel_burn
 
   public :: drag_multiplier_r1, drag_multiplier_r2, thrust_fn, turboprop_form, piston_form, &
     turbojet_form, burn_from_thrust, segment_burn, max_fuel_flow, idle_fuel_flow, check_segments, &
-    polar_jet_form, polar_jet_thrust
+    polar_jet_form, polar_jet_thrust, turboprop_max_thrust, turboprop_fuel_flow
 
 contains
 
@@ -61,6 +61,25 @@ contains
     real(dp), intent(in) :: k15, k16, t, vt, fn, e17
     turboprop_form = k15 * t * vt * fn + k16 * t * e17
   end function turboprop_form
+
+  !> The turboprop form read as an engine (FIDELITY F-105): Figure 2-1/A-5's burn per second
+  !> at thrust F_n is WF = K15 V_T F_n + K16 exp(K17 h) (turboprop_form with T = 1 s), and
+  !> Table 2-1's limit WF <= A1 h^4 + ... + A5 (max_fuel_flow, row phase) then bounds F_n:
+  !>   F_n,max(V_T, h) = (WF_max(h) - K16 exp(K17 h)) / (K15 V_T)   (lbf; V_T ft/s, h ft),
+  !> the thrust at which the form's flow reaches the maximum fuel flow.
+  pure real(dp) function turboprop_max_thrust(ac, h, vt, phase)
+    real(dp), intent(in) :: ac(NAC), h, vt
+    integer, intent(in) :: phase
+    turboprop_max_thrust = (max_fuel_flow(h, phase, ac) - turboprop_form(ac(15), ac(16), 1.0_dp, vt, 0.0_dp, &
+      exp(ac(17) * h))) / (ac(15) * vt)
+  end function turboprop_max_thrust
+
+  !> The turboprop's fuel flow (lb/s) at thrust fn (lbf), V_T vt (ft/s), altitude h (ft):
+  !> turboprop_form over 1 s, floored at the idle flow WFIDLE as every burn is (F-14, F-105).
+  pure real(dp) function turboprop_fuel_flow(ac, h, vt, fn)
+    real(dp), intent(in) :: ac(NAC), h, vt, fn
+    turboprop_fuel_flow = max(turboprop_form(ac(15), ac(16), 1.0_dp, vt, fn, exp(ac(17) * h)), idle_fuel_flow(ac))
+  end function turboprop_fuel_flow
 
   !> Figure A-6/A-7 (A-28): the lean and rich fuel flows blended by
   !> delta = exp(K15 (1/T) [|h2 - h1| + (h2 - h1)]), which is 1 unless climbing (F-26).

@@ -9,7 +9,7 @@ module fp_performance
   use fp_atmosphere, only: density_a14
   use fp_aircraft, only: NAC, ENGINE_TURBOJET, ENGINE_TURBOPROP, ENGINE_PISTON, ENGINE_POLAR_JET, &
     IX_SW, PHASE_CRUISE
-  use fp_fuel_burn, only: thrust_fn, segment_burn, max_fuel_flow
+  use fp_fuel_burn, only: thrust_fn, segment_burn, max_fuel_flow, turboprop_max_thrust
   use fp_jet_model, only: M_PER_FT, KG_PER_LB, N_PER_LBF, MPS_PER_KT, R_AIR, H_ISA_TOP, isa, speed_of_sound, &
     cas_from_tas, level_flight, envelope_ok, slug_ft3_to_si
   implicit none
@@ -40,7 +40,7 @@ contains
     real(dp), intent(in) :: ac(NAC), h, v, w, fps_per_kt
     real(dp), intent(out) :: flow, drag, thrust_max, flow_max, mach, cas, cl
     integer, intent(out) :: limit
-    real(dp) :: temp, p, rho, vt, rho_e, ffm, a, e17, d_n, t_n, c, f_kg, cas_m
+    real(dp) :: temp, p, rho, vt, rho_e, ffm, a, d_n, t_n, c, f_kg, cas_m
     call isa(h * M_PER_FT, temp, p, rho)
     mach = v * MPS_PER_KT / speed_of_sound(temp)
     cas = cas_from_tas(v * MPS_PER_KT, p, temp) / MPS_PER_KT
@@ -65,8 +65,7 @@ contains
       ! The thrust at which the form's flow (lb/s) reaches the maximum, in level flight.
       select case (engine)
       case (ENGINE_TURBOPROP)
-        e17 = exp(ac(17) * h)
-        thrust_max = (ffm - ac(16) * e17) / (ac(15) * vt)
+        thrust_max = turboprop_max_thrust(ac, h, vt, PHASE_CRUISE)       ! FIDELITY F-105
       case (ENGINE_PISTON)
         thrust_max = (ffm - ac(17)) / (ac(16) * vt)
       case (ENGINE_TURBOJET)

@@ -22,9 +22,12 @@ module fp_procedures
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, set_error, real_text
-  use fp_aircraft, only: NAC
+  use fp_kinds, only: FPS_PER_KT, G_FTS2
+  use fp_aircraft, only: NAC, ENGINE_POLAR_JET, ENGINE_TURBOPROP, PHASE_CLIMB
+  use fp_fuel_burn, only: thrust_fn, turboprop_max_thrust, turboprop_fuel_flow
+  use fp_performance, only: slug_per_ft3
   use fp_jet_model, only: G0, T_SL_ISA, P_SL_ISA, isa, speed_of_sound, polar_drag, max_thrust, &
-    specific_fuel_consumption, tas_from_cas, cas_from_tas
+    specific_fuel_consumption, tas_from_cas, cas_from_tas, M_PER_FT, KG_PER_LB, N_PER_LBF
   implicit none
   private
 
@@ -42,7 +45,7 @@ module fp_procedures
   !> Highest Mach of any point flown: the polar's K(M) of eq. (12) is singular at M = 1.
   real(dp), parameter :: MACH_LIMIT = 0.98_dp
 
-  public :: law_speed, climb_procedure, climb_optimize, climb_energy_state, descent_procedure, &
+  public :: forces, fuel_flow, law_speed, climb_procedure, climb_optimize, climb_energy_state, descent_procedure, &
     descent_optimize, descent_energy_state, cruise_procedure, cruise_optimum, cruise_dynamic_program
 
 contains
@@ -52,25 +55,54 @@ contains
   ! ---------------------------------------------------------------------------------------
 
   !> Thrust pi T_M (N), drag (N), c (kg/(s N)) and T_M (N) at altitude h (m), TAS v (m/s), mass
-  !> m (kg) and rating pi; ok is false beyond MACH_LIMIT.
-  pure subroutine forces(ac, h, v, m, rating, thrust, drag, c, tmax, ok)
+  !> m (kg) and rating pi; ok is false beyond MACH_LIMIT; flow the fuel flow (kg/s) at the
+  !> thrust. The polar jet: Franco et al. (11)-(16), c the SFC. A report turboprop (FIDELITY
+  !> F-106): the drag of Figure 2-1's F_n at constant altitude and speed (thrust_fn: K1, K2,
+  !> clean, R1 = R2 = 1) on the ISA density, T_M the maximum thrust of F-105 (the climb row of
+  !> A1..A5) and c = dWF/dT = K15 V, all converted from lb, lbf, ft, ft/s and slug/ft^3.
+  pure subroutine forces(engine, ac, h, v, m, rating, thrust, drag, c, tmax, ok, flow)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), h, v, m, rating
     real(dp), intent(out) :: thrust, drag, c, tmax
     logical, intent(out) :: ok
-    real(dp) :: temp, p, rho, mach, cl, theta
+    real(dp), intent(out), optional :: flow
+    real(dp) :: temp, p, rho, mach, cl, theta, hft, vfps
     call isa(h, temp, p, rho)
     theta = temp / T_SL_ISA
     mach = v / speed_of_sound(temp)
     ok = mach > 0.0_dp .and. mach < MACH_LIMIT
     if (.not. ok) then
       thrust = 0.0_dp; drag = BIG; c = 0.0_dp; tmax = 0.0_dp
+      if (present(flow)) flow = 0.0_dp
       return
     end if
-    call polar_drag(ac, rho, v, m * G0, mach, drag, cl)
-    tmax = max_thrust(ac, p / P_SL_ISA, theta, mach)
+    if (engine == ENGINE_POLAR_JET) then
+      call polar_drag(ac, rho, v, m * G0, mach, drag, cl)
+      tmax = max_thrust(ac, p / P_SL_ISA, theta, mach)
+      c = specific_fuel_consumption(ac, theta, mach)
+    else
+      hft = h / M_PER_FT
+      vfps = v / M_PER_FT
+      drag = thrust_fn(hft, hft, vfps / FPS_PER_KT, vfps / FPS_PER_KT, 1.0_dp, m / KG_PER_LB, slug_per_ft3(rho), &
+        1.0_dp, 1.0_dp, ac, FPS_PER_KT, FPS_PER_KT, G_FTS2) * N_PER_LBF      ! FIDELITY F-106
+      tmax = max(turboprop_max_thrust(ac, hft, vfps, PHASE_CLIMB), 0.0_dp) * N_PER_LBF   ! FIDELITY F-105
+      c = ac(15) * vfps * KG_PER_LB / N_PER_LBF
+    end if
     thrust = rating * tmax
-    c = specific_fuel_consumption(ac, theta, mach)
+    if (present(flow)) flow = fuel_flow(engine, ac, h, v, thrust, c)
   end subroutine forces
+
+  !> The fuel flow (kg/s) at thrust (N), altitude h (m), TAS v (m/s), c forces' c: the polar
+  !> jet's c T; the turboprop's K15 V T + K16 exp(K17 h), floored at WFIDLE (F-105).
+  pure real(dp) function fuel_flow(engine, ac, h, v, thrust, c)
+    integer, intent(in) :: engine
+    real(dp), intent(in) :: ac(NAC), h, v, thrust, c
+    if (engine == ENGINE_POLAR_JET) then
+      fuel_flow = c * thrust
+    else
+      fuel_flow = turboprop_fuel_flow(ac, h / M_PER_FT, v / M_PER_FT, thrust / N_PER_LBF) * KG_PER_LB
+    end if
+  end function fuel_flow
 
   !> Eq. (5) (law LAW_CAS, value the CAS in m/s) or eq. (6) (LAW_MACH, value the Mach number):
   !> the true airspeed (m/s) at altitude h (m).
@@ -111,14 +143,15 @@ contains
 
   !> Rates d(t, m, x)/dh along speed law (law, value) at rating pi; ok false where the excess
   !> thrust has not the sign of the altitude change (dir = +1 climb, -1 descent).
-  pure subroutine law_rates(ac, law, value, rating, dir, h, y, f, v, gamma, ok)
+  pure subroutine law_rates(engine, ac, law, value, rating, dir, h, y, f, v, gamma, ok)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), value, rating, dir, h, y(3)
     integer, intent(in) :: law
     real(dp), intent(out) :: f(3), v, gamma
     logical, intent(out) :: ok
-    real(dp) :: thrust, drag, c, tmax, dtdh
+    real(dp) :: thrust, drag, c, tmax, dtdh, fl
     v = law_speed(law, value, h)
-    call forces(ac, h, v, y(2), rating, thrust, drag, c, tmax, ok)
+    call forces(engine, ac, h, v, y(2), rating, thrust, drag, c, tmax, ok, fl)
     f = 0.0_dp
     gamma = 0.0_dp
     if (.not. ok) return
@@ -127,12 +160,13 @@ contains
     dtdh = y(2) * G0 * (1.0_dp + v * law_slope(law, value, h) / G0) / ((thrust - drag) * v)
     ok = dtdh * dir > 0.0_dp
     if (.not. ok) return
-    f = [dtdh, -c * thrust * dtdh, v * dtdh]
+    f = [dtdh, -fl * dtdh, v * dtdh]
     gamma = 1.0_dp / (v * dtdh)
   end subroutine law_rates
 
   !> Fly speed law (law, value) from h_a to h_b at rating pi (RK4 in h, NS_LAW steps).
-  pure subroutine fly_law(ac, law, value, rating, h_a, h_b, y, prof, np, ok)
+  pure subroutine fly_law(engine, ac, law, value, rating, h_a, h_b, y, prof, np, ok)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), value, rating, h_a, h_b
     integer, intent(in) :: law
     real(dp), intent(inout) :: y(3), prof(:, :)
@@ -144,17 +178,17 @@ contains
     dh = (h_b - h_a) / NS_LAW
     do k = 1, NS_LAW
       h = h_a + (k - 1) * dh
-      call law_rates(ac, law, value, rating, dir, h, y, f1, v, gamma, ok)
+      call law_rates(engine, ac, law, value, rating, dir, h, y, f1, v, gamma, ok)
       if (.not. ok) return
       if (k == 1 .and. np > 0) prof(np, 6) = gamma
-      call law_rates(ac, law, value, rating, dir, h + 0.5_dp * dh, y + 0.5_dp * dh * f1, f2, v, gamma, ok)
+      call law_rates(engine, ac, law, value, rating, dir, h + 0.5_dp * dh, y + 0.5_dp * dh * f1, f2, v, gamma, ok)
       if (.not. ok) return
-      call law_rates(ac, law, value, rating, dir, h + 0.5_dp * dh, y + 0.5_dp * dh * f2, f3, v, gamma, ok)
+      call law_rates(engine, ac, law, value, rating, dir, h + 0.5_dp * dh, y + 0.5_dp * dh * f2, f3, v, gamma, ok)
       if (.not. ok) return
-      call law_rates(ac, law, value, rating, dir, h + dh, y + dh * f3, f4, v, gamma, ok)
+      call law_rates(engine, ac, law, value, rating, dir, h + dh, y + dh * f3, f4, v, gamma, ok)
       if (.not. ok) return
       y = y + dh / 6.0_dp * (f1 + 2.0_dp * f2 + 2.0_dp * f3 + f4)
-      call law_rates(ac, law, value, rating, dir, h + dh, y, f4, v, gamma, ok)
+      call law_rates(engine, ac, law, value, rating, dir, h + dh, y, f4, v, gamma, ok)
       if (.not. ok) return
       call put(prof, np, y(1), y(3), h + dh, v, y(2), gamma, rating)
     end do
@@ -162,22 +196,24 @@ contains
 
   !> Rates d(t, m, x)/dV at constant altitude h and rating pi; ok false where T - D has not the
   !> sign of the speed change dir.
-  pure subroutine level_rates(ac, h, rating, dir, v, y, f, ok)
+  pure subroutine level_rates(engine, ac, h, rating, dir, v, y, f, ok)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), h, rating, dir, v, y(3)
     real(dp), intent(out) :: f(3)
     logical, intent(out) :: ok
-    real(dp) :: thrust, drag, c, tmax, dtdv
-    call forces(ac, h, v, y(2), rating, thrust, drag, c, tmax, ok)
+    real(dp) :: thrust, drag, c, tmax, dtdv, fl
+    call forces(engine, ac, h, v, y(2), rating, thrust, drag, c, tmax, ok, fl)
     f = 0.0_dp
     if (.not. ok) return
     ok = (thrust - drag) * dir > 0.0_dp
     if (.not. ok) return
     dtdv = y(2) / (thrust - drag)
-    f = [dtdv, -c * thrust * dtdv, v * dtdv]
+    f = [dtdv, -fl * dtdv, v * dtdv]
   end subroutine level_rates
 
   !> Accelerate or decelerate at constant altitude h from v_a to v_b at rating pi (RK4 in V).
-  pure subroutine fly_level(ac, h, rating, v_a, v_b, y, prof, np, ok)
+  pure subroutine fly_level(engine, ac, h, rating, v_a, v_b, y, prof, np, ok)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), h, rating, v_a, v_b
     real(dp), intent(inout) :: y(3), prof(:, :)
     integer, intent(inout) :: np
@@ -191,13 +227,13 @@ contains
     if (np > 0) prof(np, 7) = rating
     do k = 1, NS_LEVEL
       v = v_a + (k - 1) * dv
-      call level_rates(ac, h, rating, dir, v, y, f1, ok)
+      call level_rates(engine, ac, h, rating, dir, v, y, f1, ok)
       if (.not. ok) return
-      call level_rates(ac, h, rating, dir, v + 0.5_dp * dv, y + 0.5_dp * dv * f1, f2, ok)
+      call level_rates(engine, ac, h, rating, dir, v + 0.5_dp * dv, y + 0.5_dp * dv * f1, f2, ok)
       if (.not. ok) return
-      call level_rates(ac, h, rating, dir, v + 0.5_dp * dv, y + 0.5_dp * dv * f2, f3, ok)
+      call level_rates(engine, ac, h, rating, dir, v + 0.5_dp * dv, y + 0.5_dp * dv * f2, f3, ok)
       if (.not. ok) return
-      call level_rates(ac, h, rating, dir, v + dv, y + dv * f3, f4, ok)
+      call level_rates(engine, ac, h, rating, dir, v + dv, y + dv * f3, f4, ok)
       if (.not. ok) return
       y = y + dv / 6.0_dp * (f1 + 2.0_dp * f2 + 2.0_dp * f3 + f4)
       call put(prof, np, y(1), y(3), h, v + dv, y(2), 0.0_dp, rating)
@@ -206,7 +242,8 @@ contains
 
   !> Level flight at constant altitude h and speed v for a distance dist (RK4 in x): T = D, so
   !> dm/dx = -c D / V; ok false where D is above pi_max T_M.
-  subroutine fly_constant(ac, h, v, pi_max, dist, y, prof, np, ok)
+  subroutine fly_constant(engine, ac, h, v, pi_max, dist, y, prof, np, ok)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), h, v, pi_max, dist
     real(dp), intent(inout) :: y(3), prof(:, :)
     integer, intent(inout) :: np
@@ -234,9 +271,9 @@ contains
       real(dp), intent(out) :: f(3)
       real(dp) :: thrust, c
       logical :: okk
-      call forces(ac, h, v, yy(2), 1.0_dp, thrust, drag, c, tmax, okk)
+      call forces(engine, ac, h, v, yy(2), 1.0_dp, thrust, drag, c, tmax, okk)
       ok = ok .and. okk .and. drag <= pi_max * tmax
-      f = [1.0_dp / v, -c * drag / v, 1.0_dp]
+      f = [1.0_dp / v, -fuel_flow(engine, ac, h, v, drag, c) / v, 1.0_dp]
     end subroutine rates
   end subroutine fly_constant
 
@@ -249,8 +286,9 @@ contains
   !> (m/s) to the transition altitude h_2 where its Mach reaches mach_c, 3) constant Mach mach_c
   !> to h_f, 4) level acceleration at h_f to v_f. The schedule is V(h) = min(V_C(h), V_M(h)).
   !> res: 1 fuel (kg), 2 time (s), 3 range (m), 4 h_2 (m), 5 final mass (kg).
-  pure subroutine climb_procedure(ac, m_i, h_i, v_i, h_f, v_f, rating, cas_c, mach_c, prof, np, res, &
+  pure subroutine climb_procedure(engine, ac, m_i, h_i, v_i, h_f, v_f, rating, cas_c, mach_c, prof, np, res, &
       status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m_i, h_i, v_i, h_f, v_f, rating, cas_c, mach_c
     real(dp), intent(inout) :: prof(:, :)
     integer, intent(out) :: np
@@ -271,9 +309,9 @@ contains
         &initial speed; a climb at constant rating cannot decelerate'); return
     end if
     h2 = crossover(cas_c, mach_c, h_i, h_f)
-    call fly_level(ac, h_i, rating, v_i, max(v1, v_i), y, prof, np, ok)
-    if (ok .and. h2 > h_i) call fly_law(ac, LAW_CAS, cas_c, rating, h_i, h2, y, prof, np, ok)
-    if (ok .and. h_f > h2) call fly_law(ac, LAW_MACH, mach_c, rating, h2, h_f, y, prof, np, ok)
+    call fly_level(engine, ac, h_i, rating, v_i, max(v1, v_i), y, prof, np, ok)
+    if (ok .and. h2 > h_i) call fly_law(engine, ac, LAW_CAS, cas_c, rating, h_i, h2, y, prof, np, ok)
+    if (ok .and. h_f > h2) call fly_law(engine, ac, LAW_MACH, mach_c, rating, h2, h_f, y, prof, np, ok)
     if (.not. ok) then
       call set_error(status, message, FP_ERR_INFEASIBLE, 'climb: the thrust at rating '//real_text(rating * 100)// &
         ' % does not exceed the drag on the CAS/Mach schedule'); return
@@ -284,7 +322,7 @@ contains
         &final speed; a climb at constant rating cannot decelerate'); return
     end if
     if (np > 0) prof(np, 6) = 0.0_dp
-    call fly_level(ac, h_f, rating, v4, max(v4, v_f), y, prof, np, ok)
+    call fly_level(engine, ac, h_f, rating, v4, max(v4, v_f), y, prof, np, ok)
     if (.not. ok) then
       call set_error(status, message, FP_ERR_INFEASIBLE, 'climb: the thrust does not exceed the drag in the &
         &final acceleration'); return
@@ -321,8 +359,9 @@ contains
   !> [mach_lo, mach_hi] minimizing the fuel (a 9 x 9 grid, then nested golden sections in the
   !> best cell's neighbourhood). FIDELITY F-90 (the bounds). res: 1 fuel (kg), 2 CAS_c* (m/s),
   !> 3 M_c*, 4 evaluations.
-  subroutine climb_optimize(ac, m_i, h_i, v_i, h_f, v_f, rating, cas_lo, cas_hi, mach_lo, mach_hi, res, &
+  subroutine climb_optimize(engine, ac, m_i, h_i, v_i, h_f, v_f, rating, cas_lo, cas_hi, mach_lo, mach_hi, res, &
       status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m_i, h_i, v_i, h_f, v_f, rating, cas_lo, cas_hi, mach_lo, mach_hi
     real(dp), intent(out) :: res(NRES)
     integer, intent(out) :: status
@@ -389,7 +428,7 @@ contains
       integer :: n, st
       character(len=MSG_LEN) :: msg
       nev = nev + 1
-      call climb_procedure(ac, m_i, h_i, v_i, h_f, v_f, rating, cas, mach, dummy, n, r, st, msg)
+      call climb_procedure(engine, ac, m_i, h_i, v_i, h_f, v_f, rating, cas, mach, dummy, n, r, st, msg)
       fuel = merge(r(1), BIG, st == FP_OK)
     end function fuel
 
@@ -433,13 +472,14 @@ contains
   !> climb's c T m g / ((T - D) V) (mode 1, rating pi) or the drag D (mode 2, T = 0: W/D
   !> greatest); a 48-point scan, then a golden section in the best interval. Out: h*, the
   !> rates d(t, m, x)/dE there, V, and ok (false when no altitude climbs).
-  pure subroutine energy_point(ac, mode, rating, e, m, h_lo, h_hi, hstar, f, v, ok)
+  pure subroutine energy_point(engine, ac, mode, rating, e, m, h_lo, h_hi, hstar, f, v, ok)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), rating, e, m, h_lo, h_hi
     integer, intent(in) :: mode
     real(dp), intent(out) :: hstar, f(3), v
     logical, intent(out) :: ok
     integer, parameter :: NSCAN = 48, NG = 40
-    real(dp) :: top, h, best, cost, a, b, c1, c2, f1, f2, thrust, drag, c, tmax, dtde
+    real(dp) :: top, h, best, cost, a, b, c1, c2, f1, f2, thrust, drag, c, tmax, dtde, fl
     integer :: i, ib
     logical :: okp
     top = min(h_hi, e - 40.0_dp**2 / (2.0_dp * G0))
@@ -481,22 +521,22 @@ contains
     if (ib == 0 .and. point_cost(h_lo) <= min(f1, f2)) hstar = h_lo
     if (ib == NSCAN .and. point_cost(top) <= min(f1, f2)) hstar = top
     v = sqrt(2.0_dp * G0 * (e - hstar))
-    call forces(ac, hstar, v, m, merge(rating, 0.0_dp, mode == 1), thrust, drag, c, tmax, okp)
+    call forces(engine, ac, hstar, v, m, merge(rating, 0.0_dp, mode == 1), thrust, drag, c, tmax, okp, fl)
     ok = okp
     if (.not. ok) return
     dtde = m * G0 / ((thrust - drag) * v)
-    f = [dtde, -c * thrust * dtde, v * dtde]
+    f = [dtde, -fl * dtde, v * dtde]
   contains
     pure real(dp) function point_cost(hh)
       real(dp), intent(in) :: hh
-      real(dp) :: vv, th, dr, cc, tm
+      real(dp) :: vv, th, dr, cc, tm, fl
       logical :: okk
       vv = sqrt(max(2.0_dp * G0 * (e - hh), 0.0_dp))
-      call forces(ac, hh, vv, m, merge(rating, 0.0_dp, mode == 1), th, dr, cc, tm, okk)
+      call forces(engine, ac, hh, vv, m, merge(rating, 0.0_dp, mode == 1), th, dr, cc, tm, okk, fl)
       point_cost = BIG
       if (.not. okk) return
       if (mode == 1) then
-        if (th - dr > 0.0_dp) point_cost = cc * th * m * G0 / ((th - dr) * vv)
+        if (th - dr > 0.0_dp) point_cost = fl * m * G0 / ((th - dr) * vv)
       else
         point_cost = dr
       end if
@@ -508,7 +548,8 @@ contains
   !> (m), 4 1 when h*(E) is monotone, 5 the largest step of h* against the flight direction (m),
   !> 6 h*(E_f) (m): below h_f the last point is reached by an exchange of speed for height at
   !> constant E (a zoom, free in the energy-state model), 7 final mass (kg).
-  pure subroutine energy_state(ac, mode, m_i, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
+  pure subroutine energy_state(engine, ac, mode, m_i, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m_i, h_i, v_i, h_f, v_f, rating
     integer, intent(in) :: mode
     real(dp), intent(inout) :: prof(:, :)
@@ -541,18 +582,18 @@ contains
     back = 0.0_dp
     do k = 1, NS_ENERGY
       e = e_i + (k - 1) * de
-      call energy_point(ac, mode, rating, e, y(2), h_lo, h_hi, hs, f1, v, ok)
-      if (ok) call energy_point(ac, mode, rating, e + 0.5_dp * de, y(2) + 0.5_dp * de * f1(2), h_lo, h_hi, hs, &
+      call energy_point(engine, ac, mode, rating, e, y(2), h_lo, h_hi, hs, f1, v, ok)
+      if (ok) call energy_point(engine, ac, mode, rating, e + 0.5_dp * de, y(2) + 0.5_dp * de * f1(2), h_lo, h_hi, hs, &
         f2, v, ok)
-      if (ok) call energy_point(ac, mode, rating, e + 0.5_dp * de, y(2) + 0.5_dp * de * f2(2), h_lo, h_hi, hs, &
+      if (ok) call energy_point(engine, ac, mode, rating, e + 0.5_dp * de, y(2) + 0.5_dp * de * f2(2), h_lo, h_hi, hs, &
         f3, v, ok)
-      if (ok) call energy_point(ac, mode, rating, e + de, y(2) + de * f3(2), h_lo, h_hi, hs, f4, v, ok)
+      if (ok) call energy_point(engine, ac, mode, rating, e + de, y(2) + de * f3(2), h_lo, h_hi, hs, f4, v, ok)
       if (.not. ok) then
         call set_error(status, message, FP_ERR_INFEASIBLE, 'energy state: no altitude with positive excess &
           &thrust at energy height '//real_text(e)//' m'); return
       end if
       y = y + de / 6.0_dp * (f1 + 2.0_dp * f2 + 2.0_dp * f3 + f4)
-      call energy_point(ac, mode, rating, e + de, y(2), h_lo, h_hi, hs, f4, v, ok)
+      call energy_point(engine, ac, mode, rating, e + de, y(2), h_lo, h_hi, hs, f4, v, ok)
       if ((hs - hprev) * (h_f - h_i) < -1.0_dp) mono = .false.
       back = max(back, -(hs - hprev) * sign(1.0_dp, h_f - h_i))
       gam = 0.0_dp
@@ -565,25 +606,27 @@ contains
   end subroutine energy_state
 
   !> The minimum-fuel climb at rating pi by the energy state (F-92); res as energy_state's.
-  pure subroutine climb_energy_state(ac, m_i, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
+  pure subroutine climb_energy_state(engine, ac, m_i, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m_i, h_i, v_i, h_f, v_f, rating
     real(dp), intent(inout) :: prof(:, :)
     integer, intent(out) :: np
     real(dp), intent(out) :: res(NRES)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    call energy_state(ac, 1, m_i, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
+    call energy_state(engine, ac, 1, m_i, h_i, v_i, h_f, v_f, rating, prof, np, res, status, message)
   end subroutine climb_energy_state
 
   !> The maximum-range unpowered descent by the energy state: h*(E) = argmax W/D (F-93).
-  pure subroutine descent_energy_state(ac, m, h_i, v_i, h_f, v_f, prof, np, res, status, message)
+  pure subroutine descent_energy_state(engine, ac, m, h_i, v_i, h_f, v_f, prof, np, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m, h_i, v_i, h_f, v_f
     real(dp), intent(inout) :: prof(:, :)
     integer, intent(out) :: np
     real(dp), intent(out) :: res(NRES)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    call energy_state(ac, 2, m, h_i, v_i, h_f, v_f, 0.0_dp, prof, np, res, status, message)
+    call energy_state(engine, ac, 2, m, h_i, v_i, h_f, v_f, 0.0_dp, prof, np, res, status, message)
   end subroutine descent_energy_state
 
   ! ---------------------------------------------------------------------------------------
@@ -593,7 +636,8 @@ contains
   !> The constant-CAS descent of Section 4.3, zero thrust, mass m (kg) constant: 1) level
   !> deceleration at h_i from v_i to V_C(h_i), 2) constant CAS cas_d (m/s) to h_f, 3) level
   !> deceleration at h_f to v_f. res: 1 range (m), 2 time (s), 3 0 (no fuel).
-  pure subroutine descent_procedure(ac, m, h_i, v_i, h_f, v_f, cas_d, prof, np, res, status, message)
+  pure subroutine descent_procedure(engine, ac, m, h_i, v_i, h_f, v_f, cas_d, prof, np, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m, h_i, v_i, h_f, v_f, cas_d
     real(dp), intent(inout) :: prof(:, :)
     integer, intent(out) :: np
@@ -614,21 +658,22 @@ contains
       call set_error(status, message, FP_ERR_VALUE, 'cas_d: outside [CAS_f, CAS_i]; an unpowered level &
         &segment cannot accelerate'); return
     end if
-    call fly_level(ac, h_i, 0.0_dp, v_i, min(v1, v_i), y, prof, np, ok)
-    if (ok) call fly_law(ac, LAW_CAS, cas_d, 0.0_dp, h_i, h_f, y, prof, np, ok)
+    call fly_level(engine, ac, h_i, 0.0_dp, v_i, min(v1, v_i), y, prof, np, ok)
+    if (ok) call fly_law(engine, ac, LAW_CAS, cas_d, 0.0_dp, h_i, h_f, y, prof, np, ok)
     if (ok) then
       if (np > 0) prof(np, 6) = 0.0_dp
-      call fly_level(ac, h_f, 0.0_dp, v3, v_f, y, prof, np, ok)
+      call fly_level(engine, ac, h_f, 0.0_dp, v3, v_f, y, prof, np, ok)
     end if
     if (.not. ok) then
       call set_error(status, message, FP_ERR_INFEASIBLE, 'descent: a point beyond the polar''s Mach range'); return
     end if
-    res(1:3) = [y(3), y(1), 0.0_dp]
+    res(1:3) = [y(3), y(1), m - y(2)]
   end subroutine descent_procedure
 
   !> The optimization (9)-(10): CAS_d in [cas_lo, cas_hi] (m/s) of greatest range (a 21-point
   !> scan, then a golden section). res: 1 range (m), 2 CAS_d* (m/s), 3 time (s).
-  subroutine descent_optimize(ac, m, h_i, v_i, h_f, v_f, cas_lo, cas_hi, res, status, message)
+  subroutine descent_optimize(engine, ac, m, h_i, v_i, h_f, v_f, cas_lo, cas_hi, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m, h_i, v_i, h_f, v_f, cas_lo, cas_hi
     real(dp), intent(out) :: res(NRES)
     integer, intent(out) :: status
@@ -673,14 +718,14 @@ contains
     end do
     c = merge(c1, c2, f1 <= f2)
     if (best < min(f1, f2)) c = cas_lo + (cas_hi - cas_lo) * ib / NSCAN
-    call descent_procedure(ac, m, h_i, v_i, h_f, v_f, c, dummy, n, r, status, message)
+    call descent_procedure(engine, ac, m, h_i, v_i, h_f, v_f, c, dummy, n, r, status, message)
     res(1:3) = [r(1), c, r(2)]
   contains
     real(dp) function negrange(cas)
       real(dp), intent(in) :: cas
       integer :: st
       character(len=MSG_LEN) :: msg
-      call descent_procedure(ac, m, h_i, v_i, h_f, v_f, cas, dummy, n, r, st, msg)
+      call descent_procedure(engine, ac, m, h_i, v_i, h_f, v_f, cas, dummy, n, r, st, msg)
       negrange = merge(-r(1), BIG, st == FP_OK)
     end function negrange
   end subroutine descent_optimize
@@ -691,19 +736,21 @@ contains
 
   !> Speed change at constant altitude h from v_a to v_b: at pi_max when accelerating, at pi_min
   !> when decelerating (F-91).
-  pure subroutine change_speed(ac, h, pi_max, pi_min, v_a, v_b, y, prof, np, ok)
+  pure subroutine change_speed(engine, ac, h, pi_max, pi_min, v_a, v_b, y, prof, np, ok)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), h, pi_max, pi_min, v_a, v_b
     real(dp), intent(inout) :: y(3), prof(:, :)
     integer, intent(inout) :: np
     logical, intent(out) :: ok
-    call fly_level(ac, h, merge(pi_max, pi_min, v_b > v_a), v_a, v_b, y, prof, np, ok)
+    call fly_level(engine, ac, h, merge(pi_max, pi_min, v_b > v_a), v_a, v_b, y, prof, np, ok)
   end subroutine change_speed
 
   !> The constant-Mach cruise of Section 4.2 at altitude h (m) from v_i to v_f (m/s) over x_f (m)
   !> in t_f (s), mass m_i (kg): 1) speed change to V_cr, 2) constant V_cr for x_2, 3) speed
   !> change to v_f; V_cr by bisection on the time, x_2 so that the distance is x_f. res: 1 fuel
   !> (kg), 2 time (s), 3 distance (m), 4 V_cr (m/s), 5 M_cr, 6 x_2 (m), 7 final mass (kg).
-  subroutine cruise_procedure(ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+  subroutine cruise_procedure(engine, ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min
     real(dp), intent(inout) :: prof(:, :)
     integer, intent(out) :: np
@@ -758,7 +805,7 @@ contains
       npr = 0
       call put(pr, npr, 0.0_dp, 0.0_dp, h, v_i, m_i, 0.0_dp, 0.0_dp)
       y1 = [0.0_dp, m_i, 0.0_dp]
-      call change_speed(ac, h, pi_max, pi_min, v_i, vcr, y1, pr, npr, ok)
+      call change_speed(engine, ac, h, pi_max, pi_min, v_i, vcr, y1, pr, npr, ok)
       t = BIG
       if (.not. ok) return
       n0 = npr
@@ -767,7 +814,7 @@ contains
       do pass = 1, 3
         ! segment 3 from the mass at its start (first pass: the mass after segment 1)
         y = [0.0_dp, y2(2), 0.0_dp]
-        call change_speed(ac, h, pi_max, pi_min, vcr, v_f, y, dummy, n, ok)
+        call change_speed(engine, ac, h, pi_max, pi_min, vcr, v_f, y, dummy, n, ok)
         if (.not. ok) return
         x3 = y(3)
         x2 = x_f - y1(3) - x3
@@ -775,14 +822,14 @@ contains
         if (.not. ok) return
         y2 = y1
         npr = n0
-        call fly_constant(ac, h, vcr, pi_max, x2, y2, dummy, n, ok)
+        call fly_constant(engine, ac, h, vcr, pi_max, x2, y2, dummy, n, ok)
         if (.not. ok) return
       end do
       y2 = y1
       npr = n0
-      call fly_constant(ac, h, vcr, pi_max, x2, y2, pr, npr, ok)
+      call fly_constant(engine, ac, h, vcr, pi_max, x2, y2, pr, npr, ok)
       y = y2
-      call change_speed(ac, h, pi_max, pi_min, vcr, v_f, y, pr, npr, ok)
+      call change_speed(engine, ac, h, pi_max, pi_min, vcr, v_f, y, pr, npr, ok)
       if (ok) t = y(1)
     end subroutine fly
   end subroutine cruise_procedure
@@ -810,7 +857,8 @@ contains
   !> whose speed V_s(m) is flown with T = D + m V dV/dx. k is searched to meet t_f, the junction
   !> x_2 to meet x_f. res: 1 fuel (kg), 2 time (s), 3 distance (m), 4 k (m/s), 5 the arc's first
   !> speed, 6 its last (m/s), 7 x_1, 8 x_2 (m), 9 and 10 the lowest and highest rating on it.
-  subroutine cruise_optimum(ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+  subroutine cruise_optimum(engine, ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, prof, np, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min
     real(dp), intent(inout) :: prof(:, :)
     integer, intent(out) :: np
@@ -822,7 +870,15 @@ contains
     logical :: ok
     res = 0.0_dp
     np = 0
-    call cruise_procedure(ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, dummy, n, pres, status, message)
+    status = FP_OK
+    message = ''
+    if (engine /= ENGINE_POLAR_JET) then
+      ! FIDELITY F-108: the arc's Phi assumes a fuel flow c T with c independent of T
+      call set_error(status, message, FP_ERR_VALUE, 'engine: the singular-arc cruise optimum needs a fuel flow &
+        &proportional to thrust (c T); the turboprop''s K15 V T + K16 exp(K17 h) is not: use the dynamic program')
+      return
+    end if
+    call cruise_procedure(engine, ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, dummy, n, pres, status, message)
     if (status /= FP_OK) return
     call isa(h, temp, p, rho)
     vmax = 0.95_dp * speed_of_sound(temp)
@@ -854,7 +910,7 @@ contains
       real(dp), intent(in) :: v, mm
       real(dp) :: th, dr, cc, tm
       logical :: okk
-      call forces(ac, h, v, mm, 1.0_dp, th, dr, cc, tm, okk)
+      call forces(engine, ac, h, v, mm, 1.0_dp, th, dr, cc, tm, okk)
       flow = cc * dr
     end function flow
 
@@ -864,11 +920,11 @@ contains
       real(dp), intent(in) :: v, mm
       real(dp) :: th, dr, cc, tm, dm, fv, den, dp1, dm1
       logical :: okk
-      call forces(ac, h, v, mm, 1.0_dp, th, dr, cc, tm, okk)
+      call forces(engine, ac, h, v, mm, 1.0_dp, th, dr, cc, tm, okk)
       fv = (flow(v + 0.01_dp, mm) - flow(v - 0.01_dp, mm)) / 0.02_dp
-      call forces(ac, h, v, mm + 1.0_dp, 1.0_dp, th, dp1, cc, tm, okk)
-      call forces(ac, h, v, mm - 1.0_dp, 1.0_dp, th, dm1, cc, tm, okk)
-      call forces(ac, h, v, mm, 1.0_dp, th, dr, cc, tm, okk)
+      call forces(engine, ac, h, v, mm + 1.0_dp, 1.0_dp, th, dp1, cc, tm, okk)
+      call forces(engine, ac, h, v, mm - 1.0_dp, 1.0_dp, th, dm1, cc, tm, okk)
+      call forces(engine, ac, h, v, mm, 1.0_dp, th, dr, cc, tm, okk)
       dm = (dp1 - dm1) / 2.0_dp
       den = cc**2 * (mm * dm - dr) - fv
       phi = -BIG
@@ -917,7 +973,7 @@ contains
       logical :: okk
       v = arc_speed(k, yy(2))
       vm = (arc_speed(k, yy(2) + 5.0_dp) - arc_speed(k, yy(2) - 5.0_dp)) / 10.0_dp
-      call forces(ac, h, v, yy(2), 1.0_dp, th, dr, cc, tm, okk)
+      call forces(engine, ac, h, v, yy(2), 1.0_dp, th, dr, cc, tm, okk)
       ! T = D + m V dV/dx, dV/dx = V_m dm/dx, dm/dx = -c T / V
       dmdx = -cc * dr / (v * (1.0_dp + cc * yy(2) * vm))
       f = [1.0_dp / v, dmdx, 1.0_dp]
@@ -941,14 +997,14 @@ contains
       vs = arc_speed(k, m_i)
       do pass = 1, 3
         y1 = [0.0_dp, m_i, 0.0_dp]
-        call change_speed(ac, h, pi_max, pi_min, v_i, vs, y1, dummy, n, ok)
+        call change_speed(engine, ac, h, pi_max, pi_min, v_i, vs, y1, dummy, n, ok)
         if (.not. ok) then
           y = [BIG, m_i, 0.0_dp]; return
         end if
         vs = arc_speed(k, y1(2))
       end do
       y = [0.0_dp, m_i, 0.0_dp]
-      call change_speed(ac, h, pi_max, pi_min, v_i, vs, y, pr, npr, ok)
+      call change_speed(engine, ac, h, pi_max, pi_min, v_i, vs, y, pr, npr, ok)
       n0 = npr
       ex(1) = vs
       ex(3) = y1(3)
@@ -1000,7 +1056,7 @@ contains
         call put(prr, nn, y(1), y(3), h, v, y(2), 0.0_dp, r)
       end do
       vs = arc_speed(k, y(2))
-      call change_speed(ac, h, pi_max, pi_min, vs, v_f, y, prr, nn, ok)
+      call change_speed(engine, ac, h, pi_max, pi_min, vs, v_f, y, prr, nn, ok)
       total = merge(y(3), BIG, ok)
       if (.not. ok) y(1) = BIG
     end function total
@@ -1015,8 +1071,9 @@ contains
   !> its own mass. CI is bisected until the path's times bracket t_f, and the fuel at t_f is
   !> interpolated between the two. res: 1 fuel (kg) at t_f, 2 CI (kg/s), 3 and 4 the bracketing
   !> times (s), 5 and 6 their fuels (kg), 7 CI solves. prof: the path at the stage ends.
-  subroutine cruise_dynamic_program(ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
+  subroutine cruise_dynamic_program(engine, ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, nstage, v_lo, v_hi, dv, &
       prof, np, res, status, message)
+    integer, intent(in) :: engine
     real(dp), intent(in) :: ac(NAC), m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, v_lo, v_hi, dv
     integer, intent(in) :: nstage
     real(dp), intent(inout) :: prof(:, :)
@@ -1031,7 +1088,7 @@ contains
     logical :: ok
     res = 0.0_dp
     np = 0
-    call cruise_procedure(ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, dummy, n, pres, status, message)
+    call cruise_procedure(engine, ac, m_i, h, v_i, v_f, x_f, t_f, pi_max, pi_min, dummy, n, pres, status, message)
     if (status /= FP_OK) return
     if (.not. (nstage >= 2 .and. nstage <= 100000 .and. dv > 0.0_dp .and. v_hi > v_lo .and. v_lo > 0.0_dp)) then
       call set_error(status, message, FP_ERR_VALUE, 'dynamic program: need 2 or more stages, dv > 0, 0 < v_lo < v_hi')
@@ -1052,7 +1109,7 @@ contains
       mk(k) = m_i - pres(1) * (k - 0.5_dp) / nstage
       do s = 2, 2 * nv
         vbar = v_lo + 0.5_dp * (s - 2) * dv
-        call forces(ac, h, vbar, mk(k), 1.0_dp, th, dtab(s, k), ctab(s, k), ttab(s, k), ok)
+        call forces(engine, ac, h, vbar, mk(k), 1.0_dp, th, dtab(s, k), ctab(s, k), ttab(s, k), ok)
         if (.not. ok) dtab(s, k) = BIG
       end do
     end do
@@ -1104,7 +1161,8 @@ contains
             thrust = mk(kk) * (v2**2 - v1**2) / (2.0_dp * dx) + dtab(j + j2, kk)
             if (thrust > pi_max * ttab(j + j2, kk) .or. thrust < pi_min * ttab(j + j2, kk)) cycle
             tstage = 2.0_dp * dx / (v1 + v2)
-            cost = jn(j2) + (ctab(j + j2, kk) * thrust + c) * tstage
+            cost = jn(j2) + (fuel_flow(engine, ac, h, v_lo + 0.5_dp * (j + j2 - 2) * dv, thrust, ctab(j + j2, kk)) + c) &
+              * tstage
             if (cost < best) then
               best = cost; jb = j2
             end if
@@ -1127,10 +1185,10 @@ contains
       do kk = 1, nstage
         v1 = v_lo + (path(kk - 1) - 1) * dv
         v2 = v_lo + (path(kk) - 1) * dv
-        call forces(ac, h, 0.5_dp * (v1 + v2), y(2), 1.0_dp, thrust, dr, cc, tm, okk)
+        call forces(engine, ac, h, 0.5_dp * (v1 + v2), y(2), 1.0_dp, thrust, dr, cc, tm, okk)
         thrust = y(2) * (v2**2 - v1**2) / (2.0_dp * dx) + dr
         tstage = 2.0_dp * dx / (v1 + v2)
-        y = y + [tstage, -cc * max(thrust, 0.0_dp) * tstage, dx]
+        y = y + [tstage, -fuel_flow(engine, ac, h, 0.5_dp * (v1 + v2), max(thrust, 0.0_dp), cc) * tstage, dx]
         if (present(record)) call put(prof, np, y(1), y(3), h, v2, y(2), 0.0_dp, thrust / tm)
       end do
       tt = y(1)
