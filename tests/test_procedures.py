@@ -328,8 +328,9 @@ def test_climb_bound_below_the_initial_cas_refused():
 
 
 def test_report_form_aircraft_refused():
+    # the piston form has no maximum-thrust law (F-109); the King Air: tests/test_procedures_king_air.py
     with pytest.raises(FlightInputError, match="aircraft"):
-        procedures.descent(1200.0, aircraft="king_air_200")
+        procedures.descent(1200.0, aircraft="cessna_421c")
 
 
 def test_cli_json_keys_and_errors(capsys):

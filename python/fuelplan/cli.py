@@ -532,20 +532,24 @@ def _cmd_fit_turbojet(args) -> int:
 def _cmd_procedures(args) -> int:
     """`fuelplan procedures climb|cruise|descent`: Franco et al.'s procedures against the optimum."""
     from . import export, procedures, report
+    from .errors import FlightInputError
 
     plot = _plot_file(args)
     kind = args.kind
+    if args.weight_kn and args.weight_lb:
+        raise FlightInputError("weight_lb: give --weight-kn or --weight-lb, not both")
+    weights = args.weight_kn or (tuple(w * procedures.N_PER_LBF / 1000.0 for w in args.weight_lb)
+                                 if args.weight_lb else procedures.book_weights_kn(kind, args.aircraft))
+    turboprop = procedures.load_aircraft(args.aircraft).engine == "turboprop"
     if kind == "climb":
-        weights = args.weight_kn or procedures.CLIMB_WEIGHTS_KN
         cases = [procedures.climb(w, aircraft=args.aircraft, rating=args.rating, cas_max_kt=args.cas_max_kt)
                  for w in weights]
     elif kind == "cruise":
-        weights = args.weight_kn or procedures.CRUISE_WEIGHTS_KN
-        times = args.arrival_time_h or procedures.CRUISE_TIMES_H
+        times = args.arrival_time_h or (procedures.KING_AIR_CRUISE_TIMES_H if turboprop
+                                        else procedures.CRUISE_TIMES_H)
         cases = [procedures.cruise(w, t, aircraft=args.aircraft, dp_stages=args.dynamic_program)
                  for w in weights for t in times]
     else:
-        weights = args.weight_kn or procedures.DESCENT_WEIGHTS_KN
         cases = [procedures.descent(w, aircraft=args.aircraft) for w in weights]
     if args.json:
         print(json.dumps(export.procedures_json(kind, cases), indent=1))
@@ -765,7 +769,10 @@ def build_parser() -> argparse.ArgumentParser:
                        "time and the optimized constant-CAS descent of Franco, Valenzuela and Rivas (Section 4), "
                        "each beside the optimum for the same ends (energy-state climb and descent, the cruise's "
                        "singular arc), for the B767-300ER model; the paper's cases by default. Fuel kg, time s, "
-                       "range m, CAS kt.")
+                       "range m, CAS kt. With --aircraft king_air_200 the report's turboprop flies its book profile "
+                       "(docs/fidelity.md F-105..F-109), printed in lb, kt, ft, nmi, s; its JSON keeps the keys "
+                       "above in the units they name (kN, kg, m, s, kt) and adds weight_lb, fuel_lb, "
+                       "optimal_fuel_lb, range_nmi, optimal_range_nmi.")
     p.add_argument("kind", choices=["climb", "cruise", "descent"])
     p.add_argument("--weight-kn", type=float, nargs="+", metavar="W", help="initial weights, kN (default: the "
                    "paper's, climb 1650-1750, cruise 1500-1700, descent 1100-1300)")
@@ -776,8 +783,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--cas-max-kt", type=float, default=400.0, metavar="KT", help="upper bound of the climb CAS "
                    "CAS_c, kt (default 400; the paper's box (8) is the descent's, F-90)")
     p.add_argument("--dynamic-program", type=int, metavar="STAGES", help="cruise: also the dynamic program over "
-                   "speed (STAGES equal stages, 0.25 m/s speed grid) with the cost index searched for t_f")
-    p.add_argument("--aircraft", default="b767_300er", help="a polar-jet aircraft (default b767_300er)")
+                   "speed (STAGES equal stages, 0.25 m/s speed grid) with the cost index searched for t_f; for the King Air "
+                   "the dynamic program is the optimum (default 50 stages, 0.5 m/s grid)")
+    p.add_argument("--weight-lb", type=float, nargs="+", metavar="W", help="initial weights, lb, instead of "
+                   "--weight-kn (the King Air's default 10000 11000 12000 12500)")
+    p.add_argument("--aircraft", default="b767_300er", help="a polar-jet aircraft (default b767_300er) or the "
+                   "report's turboprop king_air_200 (its book profile, F-107: constant-IAS climb, constant-TAS "
+                   "cruise against the dynamic program, idle constant-IAS descent; printed in lb, kt, ft, nmi)")
     p.add_argument("--json", action="store_true", help="print a JSON list, one object per case")
     p.add_argument("--plot", metavar="FILE", help="draw the analogues of the paper's figures (.png or .svg; "
                    "needs fuelplan[plot])")

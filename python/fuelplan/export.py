@@ -241,10 +241,19 @@ def aircraft_comparison_json(c) -> dict:
 
 # ---- issue 12: the standard procedures (procedures.py) -----------------------------------------
 
+_KG_PER_LB = 0.45359237
+_N_PER_LBF = _KG_PER_LB * 9.80665
+
+
 def procedures_json(kind: str, cases: list) -> list[dict]:
-    """`fuelplan procedures KIND --json`: one object per case, SI units and kg as the keys say."""
+    """`fuelplan procedures KIND --json`: one object per case, SI units and kg as the keys say.
+    The turboprop's cases (the King Air) keep those keys in the units they name and add
+    ``aircraft`` and the lb, nmi and ft forms of the same numbers (F-107)."""
     out = []
     for c in cases:
+        if getattr(c, "turboprop", False):
+            out.append(_turboprop_json(kind, c))
+            continue
         if kind == "climb":
             out.append({"weight_kn": c.weight_kn, "cas_kt": round(c.cas_kt, 3), "mach": round(c.mach, 5),
                         "fuel_kg": round(c.fuel_kg, 3), "time_s": round(c.time_s, 3), "range_m": round(c.range_m, 1),
@@ -274,6 +283,32 @@ def energy_state_json(result: EnergyState, *, winds_ignored: bool = False) -> di
     for seg in ("climb", "descent"):
         out[seg] = {k: [float(x) for x in a] for k, a in getattr(result, seg).items()}
     return out
+
+
+def _turboprop_json(kind: str, c) -> dict:
+    """One King Air case: the issue's keys (kN, kg, kt, m, s as named) and their lb, nmi forms."""
+    row = {"aircraft": c.aircraft, "weight_kn": round(c.weight_kn, 6),
+           "weight_lb": round(c.weight_kn * 1000.0 / _N_PER_LBF, 3)}
+    if kind == "climb":
+        row.update(cas_kt=c.cas_kt, mach=c.mach, fuel_kg=round(c.fuel_kg, 3), time_s=round(c.time_s, 3),
+                   range_m=round(c.range_m, 1), optimal_fuel_kg=round(c.optimal_fuel_kg, 3),
+                   optimal_time_s=round(c.optimal_time_s, 3), optimal_range_m=round(c.optimal_range_m, 1),
+                   rating=c.rating, fuel_lb=round(c.fuel_kg / _KG_PER_LB, 3),
+                   optimal_fuel_lb=round(c.optimal_fuel_kg / _KG_PER_LB, 3),
+                   range_nmi=round(c.range_m / 1852.0, 3), optimal_range_nmi=round(c.optimal_range_m / 1852.0, 3))
+    elif kind == "cruise":
+        row.update(arrival_time_h=c.arrival_time_h, mach=round(c.mach, 5),
+                   cruise_speed_kt=round(c.cruise_speed_mps * 3600.0 / 1852.0, 3), fuel_kg=round(c.fuel_kg, 3),
+                   optimal_fuel_kg=round(c.optimal_fuel_kg, 3), optimal="dynamic program (F-108)",
+                   dp_cost_index_kg_s=round(c.dp_cost_index_kg_s, 6), fuel_lb=round(c.fuel_kg / _KG_PER_LB, 3),
+                   optimal_fuel_lb=round(c.optimal_fuel_kg / _KG_PER_LB, 3))
+    else:
+        row.update(cas_kt=round(c.cas_kt, 3), range_m=round(c.range_m, 1), time_s=round(c.time_s, 3),
+                   optimal_range_m=round(c.optimal_range_m, 1), optimal_time_s=round(c.optimal_time_s, 3),
+                   range_nmi=round(c.range_m / 1852.0, 3), optimal_range_nmi=round(c.optimal_range_m / 1852.0, 3),
+                   fuel_lb=round(c.fuel_kg / _KG_PER_LB, 3), optimal_fuel_lb=round(c.optimal_fuel_kg / _KG_PER_LB, 3))
+    return row
+
 
 
 

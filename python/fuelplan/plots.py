@@ -238,7 +238,10 @@ def plot_procedures(kind: str, cases: list, path) -> None:
     ax[0].legend(fontsize=7)
     if kind == "cruise":
         ax[5].axis("off")
-    fig.suptitle("Solid: optimum; dashed: standard procedure (Franco, Valenzuela and Rivas, B767-300ER)")
+    if cases and getattr(cases[0], "turboprop", False):
+        fig.suptitle(f"Solid: optimum; dashed: book procedure (F-107), {cases[0].aircraft}; SI units")
+    else:
+        fig.suptitle("Solid: optimum; dashed: standard procedure (Franco, Valenzuela and Rivas, B767-300ER)")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

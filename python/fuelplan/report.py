@@ -371,6 +371,8 @@ def aircraft_comparison_report(c) -> str:
 
 def procedures_report(kind: str, cases: list) -> str:
     """The table of `fuelplan procedures KIND`: each case's procedure beside the optimum."""
+    if cases and getattr(cases[0], "turboprop", False):
+        return _turboprop_procedures_report(kind, cases)
     if kind == "climb":
         lines = ["OPTIMIZED CAS/MACH CLIMB AGAINST THE ENERGY-STATE MINIMUM-FUEL CLIMB (Franco et al. 4.1)",
                  "  CAS 250 kt at 10,000 ft to M 0.80 at 33,000 ft, ISA, rating pi "
@@ -434,6 +436,52 @@ def energy_state_report(result: EnergyState, *, title: str = "", winds_ignored: 
             lines.append(f"  {c['energy_ft'][k]:9.0f} {c['altitude_ft'][k]:10.0f} {c['tas_kt'][k]:7.1f} "
                          f"{c['thrust_lb'][k]:12.1f} {c['power_hp'][k]:11.1f} {c['fuel_flow_lbh'][k]:12.1f} "
                          f"{c['throttle'][k]:9.2f} {c['distance_nmi'][k]:8.1f}")
+    return "\n".join(lines) + "\n"
+
+
+_LB = 0.45359237
+_LBF = _LB * 9.80665
+_NMI = 1852.0
+
+
+def _turboprop_procedures_report(kind: str, cases: list) -> str:
+    """The King Air's book profile (F-107) against the optimum, in lb, kt, ft, nmi and s."""
+    from .procedures import KING_AIR_CLIMB_CASE as CL, KING_AIR_CRUISE_CASE as CR, KING_AIR_DESCENT_CASE as DE
+
+    name = cases[0].aircraft
+    if kind == "climb":
+        lines = [f"{name.upper()}: BOOK CONSTANT-IAS CLIMB AGAINST THE ENERGY-STATE MINIMUM-FUEL CLIMB",
+                 f"  {CL['cas_i_kt']:g} kt IAS at {CL['h_i_ft']:,.0f} ft to {CL['cas_f_kt']:g} kt IAS at "
+                 f"{CL['h_f_ft']:,.0f} ft, ISA, maximum climb fuel flow x rating {cases[0].rating:g} (F-105, F-107)",
+                 "  W_i lb  IAS kt  FUEL lb  TIME s  RANGE nmi | OPT FUEL lb  TIME s  RANGE nmi |"
+                 "  dFUEL lb  dTIME s  dRANGE nmi"]
+        for c in cases:
+            lines.append(f"  {c.weight_kn * 1000 / _LBF:6.0f} {c.cas_kt:7.1f} {c.fuel_kg / _LB:8.2f} {c.time_s:7.1f}"
+                         f" {c.range_m / _NMI:10.2f} | {c.optimal_fuel_kg / _LB:11.2f} {c.optimal_time_s:7.1f}"
+                         f" {c.optimal_range_m / _NMI:10.2f} | {(c.fuel_kg - c.optimal_fuel_kg) / _LB:9.2f}"
+                         f" {c.time_s - c.optimal_time_s:8.1f} {(c.range_m - c.optimal_range_m) / _NMI:11.2f}")
+    elif kind == "cruise":
+        lines = [f"{name.upper()}: CONSTANT-TAS CRUISE AGAINST THE DYNAMIC PROGRAM OVER SPEED, FIXED ARRIVAL TIME",
+                 f"  {CR['x_f_km'] / _NMI * 1000:,.1f} nmi at {CR['h_m'] / 0.3048:,.0f} ft, "
+                 f"{CR['v_i_mps'] * 3600 / _NMI:.1f} kt to {CR['v_f_mps'] * 3600 / _NMI:.1f} kt TAS, ISA "
+                 "(the singular arc needs a flow c T: refused, F-108)",
+                 "  W_i lb  t_f h    MACH  TAS kt   FUEL lb | DP FUEL lb  CI lb/s | dFUEL lb"]
+        for c in cases:
+            lines.append(f"  {c.weight_kn * 1000 / _LBF:6.0f} {c.arrival_time_h:6.2f} {c.mach:6.4f}"
+                         f" {c.cruise_speed_mps * 3600 / _NMI:7.2f} {c.fuel_kg / _LB:9.2f} |"
+                         f" {c.optimal_fuel_kg / _LB:10.2f} {c.dp_cost_index_kg_s / _LB:8.5f} |"
+                         f" {(c.fuel_kg - c.optimal_fuel_kg) / _LB:8.2f}")
+    else:
+        lines = [f"{name.upper()}: IDLE CONSTANT-IAS DESCENT AGAINST THE ENERGY-STATE MAXIMUM-RANGE DESCENT",
+                 f"  {DE['cas_i_kt']:g} kt IAS at {DE['h_i_ft']:,.0f} ft to {DE['cas_f_kt']:g} kt IAS at "
+                 f"{DE['h_f_ft']:,.0f} ft, zero thrust, idle fuel flow, ISA (F-107)",
+                 "  W lb  IAS_d* kt  RANGE nmi  TIME s  FUEL lb | OPT RANGE nmi  TIME s  FUEL lb |"
+                 " dRANGE nmi  dTIME s"]
+        for c in cases:
+            lines.append(f"  {c.weight_kn * 1000 / _LBF:5.0f} {c.cas_kt:10.2f} {c.range_m / _NMI:10.3f}"
+                         f" {c.time_s:7.1f} {c.fuel_kg / _LB:8.2f} | {c.optimal_range_m / _NMI:13.3f}"
+                         f" {c.optimal_time_s:7.1f} {c.optimal_fuel_kg / _LB:8.2f} |"
+                         f" {(c.range_m - c.optimal_range_m) / _NMI:10.3f} {c.time_s - c.optimal_time_s:8.1f}")
     return "\n".join(lines) + "\n"
 
 
