@@ -630,7 +630,7 @@ contains
     end do
   end subroutine procedure_speeds
 
-  !> The checks every procedure shares: a polar jet, sizes, a positive weight, altitudes in the
+  !> The checks every procedure shares: a polar jet or a report turboprop (F-109), sizes, a positive weight, altitudes in the
   !> ISA's 0 to 20 km.
   subroutine procedure_check(engine, ac, w, alts, prof, res, status, message)
     use fp_aircraft, only: ENGINE_POLAR_JET, ENGINE_TURBOPROP

@@ -17,13 +17,18 @@
 !>     (FIDELITY F-93);
 !>   cruise (min fuel, constant altitude, fixed time): the singular arc of eqs. (1) with
 !>     gamma = 0 and pi the control, bang-singular-bang (FIDELITY F-94).
+!> The report's turboprop (the King Air) flies the same equations with the thrust law of its
+!> fuel form (FIDELITY F-105): T_M = (WF_max(h) - K16 e^(K17 h))/(K15 V), its drag Figure 2-1's
+!> (F-106) and its fuel flow K15 V T + K16 e^(K17 h) floored at WFIDLE in place of c T; every
+!> routine takes the engine code, forces and fuel_flow choose by it. The singular-arc cruise
+!> optimum is for the polar jet only (F-108).
 !> No routine stops the process: status and message (fortran/status.f90).
 module fp_procedures
   use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
   use fp_kinds, only: dp
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_VALUE, FP_ERR_INFEASIBLE, set_error, real_text
   use fp_kinds, only: FPS_PER_KT, G_FTS2
-  use fp_aircraft, only: NAC, ENGINE_POLAR_JET, ENGINE_TURBOPROP, PHASE_CLIMB
+  use fp_aircraft, only: NAC, ENGINE_POLAR_JET, PHASE_CLIMB
   use fp_fuel_burn, only: thrust_fn, turboprop_max_thrust, turboprop_fuel_flow
   use fp_performance, only: slug_per_ft3
   use fp_jet_model, only: G0, T_SL_ISA, P_SL_ISA, isa, speed_of_sound, polar_drag, max_thrust, &

@@ -777,11 +777,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--weight-kn", type=float, nargs="+", metavar="W", help="initial weights, kN (default: the "
                    "paper's, climb 1650-1750, cruise 1500-1700, descent 1100-1300)")
     p.add_argument("--arrival-time-h", type=float, nargs="+", metavar="T", help="cruise arrival times, h "
-                   "(default 9.17 9.33 9.5 9.67 9.83 10)")
+                   "(default 9.17 9.33 9.5 9.67 9.83 10; the King Air 2.35 2.45 2.55)")
     p.add_argument("--rating", type=float, default=1.0, metavar="PI", help="climb thrust rating pi = T/T_M "
                    "(default 1.0; not in the paper, docs/fidelity.md F-90)")
     p.add_argument("--cas-max-kt", type=float, default=400.0, metavar="KT", help="upper bound of the climb CAS "
-                   "CAS_c, kt (default 400; the paper's box (8) is the descent's, F-90)")
+                   "CAS_c, kt (default 400; the paper's box (8) is the descent's, F-90; the polar jet only: the King "
+                   "Air's book climb is at one IAS, F-107)")
     p.add_argument("--dynamic-program", type=int, metavar="STAGES", help="cruise: also the dynamic program over "
                    "speed (STAGES equal stages, 0.25 m/s speed grid) with the cost index searched for t_f; for the King Air "
                    "the dynamic program is the optimum (default 50 stages, 0.5 m/s grid)")
