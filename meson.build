@@ -98,6 +98,7 @@ py.install_sources(
   'python/fuelplan/_data.py',
   'python/fuelplan/errors.py',
   'python/fuelplan/_extras.py',
+  'python/fuelplan/validation.py',
   'python/fuelplan/aircraft.py',
   'python/fuelplan/fuel.py',
   'python/fuelplan/tables.py',

@@ -20,13 +20,14 @@ module fuelplan_api
   use fp_physical, only: physical_density, density_altitude_of, route_weather, mach_number, &
     calibrated_airspeed, check_profiles, altimeter_pressure_altitude, wind_on_course, &
     check_temperatures_c, check_altimeter, isa_temperature_k, KELVIN
+  use fp_dynamic_program, only: NCONTROL
   implicit none
   private
 
   ! i8 is public so that the generated wrapper, which uses this module whole, sees the kind.
   public :: i8
   public :: aircraft_size, aircraft_constant_name, aircraft_constant_required, check_aircraft, &
-    status_last, status_code_name, flight_option_count, flight_option_name, &
+    status_last, status_code_name, flight_option_count, flight_option_name, control_size, &
     fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, plan_physical, &
     restricted_move_plan, ridge_constants_fit, move_model_check
   ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
@@ -82,6 +83,11 @@ contains
     character(len=32), intent(out) :: name
     name = status_name(code)
   end subroutine status_code_name
+
+  !> NCONTROL, the length of the control array of `plan` (fp_dynamic_program's CTL_*).
+  integer function control_size()
+    control_size = NCONTROL
+  end function control_size
 
   !> NOPT, the length of a flight's options array (fp_flight).
   integer function flight_option_count()
@@ -214,11 +220,14 @@ contains
   !> the user's density altitude, speed and weight at a node, NaN where none is given (upd_w(1)
   !> is a new departure weight). Out, allocated by the caller: dist_nodes (P); w, iop, iflag
   !> (M,N,P); the path arrays (P); the segment arrays (P-1); mtow_exceeded is 1 when W(1,1,1)
-  !> is above MTOW (E.1.3 item 9).
+  !> is above MTOW (E.1.3 item 9). control (NCONTROL, int64) lets the caller follow and stop a
+  !> long solve from another thread while this one runs without the GIL: the core writes the
+  !> stages done and in all (CTL_STAGE, CTL_STAGES) and stops at the next state when the caller
+  !> sets CTL_CANCEL non-zero, returning FP_ERR_CANCELLED.
   subroutine plan(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
       wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
       path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
-      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
+      upd_time, upd_weight, control, evals, n2pct, mtow_exceeded, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(:)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
@@ -232,6 +241,7 @@ contains
     integer, intent(inout) :: ipath(:), jpath(:)
     real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
     real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
+    integer(i8), intent(inout) :: control(:)
     integer(i8), intent(out) :: evals
     integer, intent(out) :: n2pct, mtow_exceeded
     integer, intent(out) :: status
@@ -239,7 +249,7 @@ contains
     call plan_checked(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
       wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
       path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
-      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message)
+      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, control=control)
   end subroutine plan
 
   !> `plan` in the physical mode (option mode = 3, issue 17), with each waypoint's altitude
@@ -282,7 +292,7 @@ contains
       wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
       path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
       upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset)
+      wp_min_alt, wp_max_alt, wp_level_offset, control)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(:)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
@@ -301,6 +311,7 @@ contains
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
     real(dp), intent(in), optional :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
+    integer(i8), intent(inout), optional :: control(:)
     integer :: m, n, p
 
     evals = 0
@@ -328,11 +339,16 @@ contains
     if (any([size(seg_burn), size(seg_time), size(upd_burn), size(upd_time)] /= p - 1)) then
       call set_error(status, message, FP_ERR_SIZE, 'segment arrays: must have P - 1 elements'); return
     end if
+    if (present(control)) then
+      if (size(control) /= NCONTROL) then
+        call set_error(status, message, FP_ERR_SIZE, 'control: wrong array size'); return
+      end if
+    end if
     call plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
       wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
       ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
       upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset)
+      wp_min_alt, wp_max_alt, wp_level_offset, control=control)
   end subroutine plan_checked
 
   !> Section 7 (Figure 7-2, 7.3): the restricted-move planner (fp_planner's plan_section_7).

@@ -17,6 +17,12 @@ module fp_dynamic_program
   private
 
   !> IOP = OH*100 + OV and IFLAG = ALT*10 + VEL (Appendix E.1.1).
+  !> A long solve's control array (issue 15), passed by the caller: the caller sets
+  !> control(CTL_CANCEL) non-zero to stop the solve at the next state; the core writes the
+  !> stages done, control(CTL_STAGE), of control(CTL_STAGES) = P - 1, and within the stage
+  !> being solved the states done, control(CTL_STATE), of control(CTL_STATES).
+  integer, parameter, public :: CTL_CANCEL = 1, CTL_STAGE = 2, CTL_STAGES = 3, CTL_STATE = 4, &
+    CTL_STATES = 5, NCONTROL = 5
   integer, parameter, public :: IOP_BASE = 100
   integer, parameter, public :: IFLAG_BASE = 10
   !> With a cost index, the objective of a forbidden move: far above any cost to go (CI x time
@@ -110,9 +116,10 @@ contains
   !> With cost present (a cost index, issue 10): the moves are chosen by the objective
   !> b + CI t + cost(m,n,k) (fp_problem's move_objective), the cost to go kept in cost and the
   !> weights still from the burns, W(i,j,k-1) = b + W(m,n,k) of the chosen move (FIDELITY
-  !> F-18); the 2% rule compares the burns (FIDELITY F-89).
+  !> F-18); the 2% rule compares the burns (FIDELITY F-89). With control present (issue 15):
+  !> the caller's cancel flag is read before every state and the states done are counted.
   subroutine step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts, lane_burn, lane_time, lane_gs, &
-      cost)
+      cost, control)
     type(problem), intent(in) :: pb
     integer, intent(in) :: k
     real(dp), intent(inout) :: w(:, :, :)
@@ -120,6 +127,7 @@ contains
     integer(i8), intent(inout) :: evals
     integer, intent(inout) :: n2pct
     logical, intent(in) :: diagnose
+    integer(i8), intent(inout), volatile, optional :: control(:)
     integer, intent(inout) :: cuts(NCUT)
     real(dp), intent(out), optional :: lane_burn(:, :, :, :), lane_time(:, :, :, :), lane_gs(:, :, :, :)
     real(dp), intent(inout), optional :: cost(:, :, :)
@@ -251,6 +259,11 @@ contains
     !$omp do collapse(2) schedule(dynamic, 4)
     do j = 1, jlast
       do i = 1, ilast
+        if (present(control)) then
+          if (control(CTL_CANCEL) /= 0) cycle  ! asked to stop: the stage is abandoned
+          !$omp atomic
+          control(CTL_STATE) = control(CTL_STATE) + 1
+        end if
         call solve_state(i, j, cand, burn, tmax, cmin, nevacc, tim, nev, fired, cutl)
         evals = evals + nev
         n2pct = n2pct + fired
@@ -587,7 +600,7 @@ contains
 
   !> Step 3: decrement the distance by one index and repeat step 2, from stage P-1 down to
   !> stage 2 (whose predecessor, stage 1, is the departure point (1,1,1) only).
-  subroutine step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts, cost)
+  subroutine step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts, cost, control)
     type(problem), intent(in) :: pb
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
@@ -596,12 +609,26 @@ contains
     logical, intent(in) :: diagnose
     integer, intent(inout) :: cuts(:, :)
     real(dp), intent(inout), optional :: cost(:, :, :)
+    integer(i8), intent(inout), volatile, optional :: control(:)
     integer :: k
+    if (present(control)) then
+      control(CTL_STAGES) = pb%p - 1
+      control(CTL_STAGE) = 1  ! step 1, the last segment
+    end if
     do k = pb%p - 1, 2, -1
+      if (present(control)) then
+        if (control(CTL_CANCEL) /= 0) return
+        control(CTL_STATE) = 0
+        control(CTL_STATES) = merge(1, pb%m * pb%n, k == 2)
+      end if
       if (present(cost)) then
-        call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1), cost=cost)
+        call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1), cost=cost, control=control)
       else
-        call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1))
+        call step_2_stage(pb, k, w, iop, iflag, evals, n2pct, diagnose, cuts(:, k - 1), control=control)
+      end if
+      if (present(control)) then
+        if (control(CTL_CANCEL) /= 0) return
+        control(CTL_STAGE) = control(CTL_STAGE) + 1
       end if
     end do
   end subroutine step_3_backward
@@ -609,7 +636,8 @@ contains
   !> Steps 1 to 3: backward from the arrival weight W(1,1,P) to W(1,1,1). With diagnose,
   !> cuts(:,k) counts the moves forbidden from stage k, by reason. With a cost index
   !> (pb%time_cost > 0) the cost to go is carried in an array of its own, apart from W.
-  subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, diagnose, cuts)
+  !> control (optional): a long solve's control array (CTL_*), to follow and stop it.
+  subroutine run_dynamic_program(pb, landing_weight, w, iop, iflag, evals, n2pct, diagnose, cuts, control)
     type(problem), intent(in) :: pb
     real(dp), intent(in) :: landing_weight
     real(dp), intent(inout) :: w(:, :, :)
@@ -619,6 +647,7 @@ contains
     logical, intent(in) :: diagnose
     integer, intent(out) :: cuts(:, :)
     real(dp), allocatable :: cost(:, :, :)
+    integer(i8), intent(inout), volatile, optional :: control(:)
     evals = 0
     n2pct = 0
     cuts = 0
@@ -632,10 +661,10 @@ contains
       cost = OBJECTIVE_FORBIDDEN
       cost(1, 1, pb%p) = 0.0_dp
       call step_1_last_segment(pb, w, iop, iflag, evals, cuts(:, pb%p - 1), cost)
-      call step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts, cost)
+      call step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts, cost, control=control)
     else
       call step_1_last_segment(pb, w, iop, iflag, evals, cuts(:, pb%p - 1))
-      call step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts)
+      call step_3_backward(pb, w, iop, iflag, evals, n2pct, diagnose, cuts, control=control)
     end if
   end subroutine run_dynamic_program
 

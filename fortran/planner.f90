@@ -5,10 +5,11 @@
 !> fp_ridge, fp_restricted_move, fp_path).
 module fp_planner
   use fp_kinds, only: dp
-  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_INFEASIBLE, FP_ERR_VALUE, set_error
+  use fp_status, only: MSG_LEN, FP_OK, FP_ERR_INFEASIBLE, FP_ERR_VALUE, FP_ERR_CANCELLED, set_error
   use fp_aircraft, only: check_constants, IX_MTOW
   use fp_problem, only: problem, i8, NCUT, move_burn
-  use fp_dynamic_program, only: run_dynamic_program, step_2_stage, infeasibility_message
+  use fp_dynamic_program, only: run_dynamic_program, step_2_stage, infeasibility_message, CTL_CANCEL, &
+    CTL_STAGE, CTL_STAGES
   use fp_path, only: NO_WEIGHT, step_4_optimum_path, step_5_pressure_altitudes, path_burn, section_5_update
   use fp_flight, only: NOPT, OPT_DIAGNOSE, OPT_CONSTRAINED, OPT_CLIMB_GRADIENT, OPT_MODE, OPT_CEILING, &
     OPT_DEP_ALT, OPT_DEP_VEL, OPT_ARR_ALT, OPT_ARR_VEL, OPT_LANDING_WEIGHT, OPT_ALT_GIVEN, &
@@ -33,7 +34,7 @@ contains
       wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
       ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
       upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset)
+      wp_min_alt, wp_max_alt, wp_level_offset, control)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(NOPT)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
@@ -53,6 +54,8 @@ contains
     character(len=MSG_LEN), intent(out) :: message
     !> The physical mode's leg bands and hemispheric rule (fp_flight's build_problem).
     real(dp), intent(in), optional :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
+    !> A long solve's control array (fp_dynamic_program's CTL_*), to follow and stop it.
+    integer(i8), intent(inout), optional :: control(:)
     type(problem) :: pb
     integer :: k, p
     real(dp) :: wset(size(dist_nodes))
@@ -69,7 +72,15 @@ contains
     if (status /= FP_OK) return
 
     allocate (cuts(NCUT, p))
-    call run_dynamic_program(pb, opt(OPT_LANDING_WEIGHT), w, iop, iflag, evals, n2pct, .false., cuts)
+    call run_dynamic_program(pb, opt(OPT_LANDING_WEIGHT), w, iop, iflag, evals, n2pct, .false., cuts, control)
+    if (present(control)) then
+      if (control(CTL_CANCEL) /= 0) then
+        write (message, '(a,i0,a,i0,a)') 'cancelled: the dynamic program stopped in stage ', &
+          control(CTL_STAGE) + 1, ' of ', control(CTL_STAGES), ' (Section 4.3 step 3)'
+        status = FP_ERR_CANCELLED
+        return
+      end if
+    end if
     if (w(1, 1, 1) > pb%w_unreachable) then
       status = FP_ERR_INFEASIBLE
       if (flag_option(opt, OPT_DIAGNOSE) == 1) then

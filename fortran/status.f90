@@ -14,8 +14,9 @@ module fp_status
   integer, parameter, public :: FP_ERR_AIRCRAFT = 5      !< an aircraft constant is missing or invalid
   integer, parameter, public :: FP_ERR_WEATHER = 6       !< a waypoint has no weather, or bad weather
   integer, parameter, public :: FP_ERR_INFEASIBLE = 7    !< no path satisfies the constraints
+  integer, parameter, public :: FP_ERR_CANCELLED = 8     !< the caller asked a solve to stop (its control array)
   !> The highest code; Python asks status_name for each of 0..FP_LAST (errors.py).
-  integer, parameter, public :: FP_LAST = 7
+  integer, parameter, public :: FP_LAST = 8
 
   public :: set_error, real_text, status_name
 
@@ -26,7 +27,8 @@ contains
     integer, intent(in) :: code
     character(len=32) :: name
     character(len=32), parameter :: names(0:FP_LAST) = [character(len=32) :: 'FP_OK', 'FP_ERR_SIZE', &
-      'FP_ERR_VALUE', 'FP_ERR_ORDER', 'FP_ERR_COUNT', 'FP_ERR_AIRCRAFT', 'FP_ERR_WEATHER', 'FP_ERR_INFEASIBLE']
+      'FP_ERR_VALUE', 'FP_ERR_ORDER', 'FP_ERR_COUNT', 'FP_ERR_AIRCRAFT', 'FP_ERR_WEATHER', 'FP_ERR_INFEASIBLE', &
+      'FP_ERR_CANCELLED']
     name = ''
     if (code >= 0 .and. code <= FP_LAST) name = names(code)
   end function status_name

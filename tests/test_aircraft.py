@@ -54,7 +54,7 @@ def test_unknown_constant_is_named():
 def test_not_finite_constant_is_named():
     c = _constants()
     c["K2"] = math.nan
-    with pytest.raises(fuelplan.AircraftError, match="K2: not a finite"):
+    with pytest.raises(fuelplan.AircraftError, match=r"constants\.K2: nan is not a finite"):
         Aircraft("x", "turboprop", c)
 
 

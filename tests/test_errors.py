@@ -2,6 +2,7 @@
 
 import dataclasses
 import math
+import re
 
 import numpy as np
 import pytest
@@ -29,16 +30,16 @@ def _wp(sample, k, **change):
     (dict(landing_weight=7755.0), "landing_weight"),          # not above OEW
     (dict(landing_weight=math.nan), "landing_weight"),
     (dict(service_ceiling=math.inf), "service_ceiling"),
-    (dict(departure_altitude=34000.0), "departure.altitude"),  # above the ceiling
-    (dict(arrival_altitude=40000.0), "arrival.altitude"),
-    (dict(departure_velocity=300.0), "departure.velocity"),    # above VNE 289
-    (dict(arrival_velocity=60.0), "arrival.velocity"),         # below VS 75
-    (dict(velocity_nodes=[135.0, 155.0, 150.0]), "nodes.velocity"),  # not increasing
-    (dict(velocity_nodes=[135.0, 155.0, 300.0]), "nodes.velocity"),  # above VNE
-    (dict(altitude_nodes=[5000.0, 5000.0, 9000.0]), "nodes.altitude"),
-    (dict(altitude_nodes=[5000.0, 40000.0]), "nodes.altitude"),  # above the ceiling
+    (dict(departure_altitude=34000.0), "departure_altitude"),  # above the ceiling
+    (dict(arrival_altitude=40000.0), "arrival_altitude"),
+    (dict(departure_velocity=300.0), "departure_velocity"),    # above VNE 289
+    (dict(arrival_velocity=60.0), "arrival_velocity"),         # below VS 75
+    (dict(velocity_nodes=[135.0, 155.0, 150.0]), "velocity_nodes[2]"),  # not increasing
+    (dict(velocity_nodes=[135.0, 155.0, 300.0]), "velocity_nodes[2]"),  # above VNE
+    (dict(altitude_nodes=[5000.0, 5000.0, 9000.0]), "altitude_nodes[1]"),
+    (dict(altitude_nodes=[5000.0, 40000.0]), "altitude_nodes[1]"),  # above the ceiling
     (dict(altitude_nodes=1), "nodes"),                          # count below 2
-    (dict(velocity_nodes=100), "nodes.velocity"),               # above the core's 99
+    (dict(velocity_nodes=100), "velocity_nodes"),               # above the core's 99
     (dict(distance_nodes=4), "waypoints"),                      # more waypoints than nodes
     (dict(distance_nodes=1), "nodes"),
     (dict(mode="1983"), "mode"),
@@ -46,12 +47,12 @@ def _wp(sample, k, **change):
     (dict(two_percent=-0.01), "two_percent"),
 ])
 def test_flight_errors_name_the_field(sample, change, field):
-    with pytest.raises(FlightInputError, match=field.replace(".", r"\.")):
+    with pytest.raises(FlightInputError, match=re.escape(field)):
         plan(dataclasses.replace(sample, **change))
 
 
 def test_distances_not_increasing(sample):
-    with pytest.raises(FlightInputError, match="strictly increasing"):
+    with pytest.raises(FlightInputError, match=r"waypoints\[2\]\.distance: 40 nmi is not .* beyond"):
         plan(_wp(sample, 2, distance=40.0))
 
 
@@ -88,7 +89,9 @@ def test_infeasible_flight_names_the_constraint(sample):
 
 
 def test_headwind_above_airspeed_is_infeasible(sample):
-    gale = (Weather(0.0, 0.0, 400.0, 40.0), Weather(30000.0, 0.0, 400.0, -40.0))
+    # 295 kt (below WIND_SPEED_MAX, 300 kt) from the north, faster than the fastest
+    # velocity node (270 kt)
+    gale = (Weather(0.0, 0.0, 295.0, 40.0), Weather(30000.0, 0.0, 295.0, -40.0))
     wps = tuple(dataclasses.replace(w, weather=gale) for w in sample.waypoints)
     with pytest.raises(InfeasibleFlightError, match="ground speed"):
         plan(dataclasses.replace(sample, waypoints=wps))
@@ -133,7 +136,8 @@ def test_plan_checks_matrix_shapes(sample):
     nan = np.full(p, np.nan)
     out = api.plan(2, sample.aircraft.ac, _options(sample), z(m), z(n), *wp,
                    np.array([1, 1], dtype=np.int32), *wx, nan, nan, nan, z(p), z(m, n, p - 1), zi(m, n, p), zi(m, n, p), zi(p), zi(p),
-                   z(p), z(p), z(p), z(p - 1), z(p - 1), z(p), z(p), z(p), z(p), z(p - 1), z(p - 1), z(p))
+                   z(p), z(p), z(p), z(p - 1), z(p - 1), z(p), z(p), z(p), z(p), z(p - 1), z(p - 1), z(p),
+                   np.zeros(int(api.control_size()), dtype=np.int64))
     status, message = out[-2], out[-1]
     assert status != 0
     assert "M x N x P" in (message.decode() if isinstance(message, bytes) else message)

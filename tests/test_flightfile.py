@@ -71,7 +71,7 @@ def test_wrong_type_names_key_and_line():
 
 def test_negative_weight_is_refused():
     text = _text(**{"landing_weight = 11250.0": "landing_weight = -5.0"})
-    with pytest.raises(fuelplan.FlightInputError, match="landing_weight: -5.0 must be positive"):
+    with pytest.raises(fuelplan.FlightInputError, match=r"landing_weight: -5.0 must be above the operating empty weight OEW = 7755 lb .*\(f.toml, line \d+\)"):
         parse_flight(text, "f.toml")
 
 

@@ -202,7 +202,10 @@ def test_a_tail_keeps_its_type(tmp_path, capsys):
     db = tmp_path / "log.sqlite"
     _add(db, capsys=capsys)
     other = tmp_path / "cessna.toml"
-    other.write_text(SAMPLE.read_text().replace('aircraft = "king_air_200"', 'aircraft = "cessna_421c"'))
+    # the sample made a flight a Cessna 421C can fly (its MTOW is 7,450 lb, VNE 258 kt)
+    other.write_text(SAMPLE.read_text().replace('aircraft = "king_air_200"', 'aircraft = "cessna_421c"')
+                     .replace("landing_weight = 11250.0", "landing_weight = 6500.0")
+                     .replace("230.0, 250.0, 270.0]", "230.0, 240.0, 250.0]"))
     assert main(["log", "--db", str(db), "add", str(other), "--tail", "n200ka"]) == 2
     assert "tail: N200KA is logged as a Beechcraft Super King Air 200; the flight's aircraft is Cessna" in capsys.readouterr().err
 

@@ -198,7 +198,7 @@ def test_to_dataframe_without_pandas_names_the_extra(sample_plan, monkeypatch):
 
 # ---- the layers of docs/architecture.md -----------------------------------------------------
 
-LAYERS = ["errors", "_data", "_extras", "aircraft", "fuel", "flight", "energy_state", "costindex", "flightfile", "winds", "route",
+LAYERS = ["errors", "_data", "_extras", "validation", "aircraft", "fuel", "flight", "energy_state", "costindex", "flightfile", "winds", "route",
           "fuelpolicy", "navlog", "routeplan", "section7", "batch", "tables", "logbook", "review", "adapt", "performance",
           "turbojet_fit", "compare_aircraft", "procedures", "report", "export", "plots", "apple2", "replay", "cli"]
 

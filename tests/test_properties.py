@@ -34,7 +34,7 @@ def flights(draw):
     nwp = draw(st.integers(2, min(p, 4)))
     legs = draw(st.lists(st.floats(10.0, 150.0), min_size=nwp - 1, max_size=nwp - 1))
     dist = np.concatenate([[0.0], np.cumsum(legs)])
-    wps = tuple(Waypoint(float(d), draw(st.floats(0.0, 360.0)), draw(st.floats(-20.0, 20.0)),
+    wps = tuple(Waypoint(float(d), draw(st.floats(0.0, 360.0, exclude_max=True)), draw(st.floats(-20.0, 20.0)),
                          tuple(draw(st.lists(weather(), min_size=1, max_size=3)))) for d in dist)
     ceiling = draw(st.floats(12000.0, 30000.0))
     vs = aircraft["VS"]
@@ -96,13 +96,14 @@ def test_valid_flights_give_consistent_plans(flight):
 
 _CORRUPTIONS = {
     "landing_weight": lambda f, ac: dict(landing_weight=ac["OEW"] - 1.0),
-    "departure.velocity": lambda f, ac: dict(departure_velocity=ac["VNE"] + 5.0),
-    "arrival.velocity": lambda f, ac: dict(arrival_velocity=ac["VS"] - 5.0),
-    "departure.altitude": lambda f, ac: dict(departure_altitude=f.service_ceiling + 100.0),
+    "departure_velocity": lambda f, ac: dict(departure_velocity=ac["VNE"] + 5.0),
+    "arrival_velocity": lambda f, ac: dict(arrival_velocity=ac["VS"] - 5.0),
+    "departure_altitude": lambda f, ac: dict(departure_altitude=f.service_ceiling + 100.0),
     "landing_weight ": lambda f, ac: dict(landing_weight=math.nan),
-    "nodes.velocity": lambda f, ac: dict(velocity_nodes=[ac["VS"] + 40, ac["VS"] + 20]),
-    "nodes.altitude": lambda f, ac: dict(altitude_nodes=[1000.0, 1000.0]),
-    "waypoints|nodes": lambda f, ac: dict(distance_nodes=len(f.waypoints) - 1),
+    "landing_weight  ": lambda f, ac: dict(landing_weight=ac["MTOW"] + 1.0),
+    "velocity_nodes[1]": lambda f, ac: dict(velocity_nodes=[ac["VS"] + 40, ac["VS"] + 20]),
+    "altitude_nodes[1]": lambda f, ac: dict(altitude_nodes=[1000.0, 1000.0]),
+    "waypoints|distance_nodes": lambda f, ac: dict(distance_nodes=len(f.waypoints) - 1),
 }
 
 

@@ -388,7 +388,7 @@ def test_section4_planner_is_unchanged_by_the_new_method(sample_plan, appendix_d
 
 def test_aircraft_without_ridge_constants(appendix_d):
     flight = dataclasses.replace(appendix_d, aircraft=fuelplan.load_aircraft("cessna_421c"),
-                                 service_ceiling=30000.0, landing_weight=6500.0)
+                                 service_ceiling=30000.0, landing_weight=6500.0, velocity_nodes=10)
     with pytest.raises(AircraftError, match="ridge"):
         plan_restricted_move(flight)
 

@@ -18,6 +18,9 @@ import re
 import sys
 
 THREADSAFE = "    !f2py threadsafe\n"
+#: f2py-f90wrap's Ctrl-C trap around each Fortran call (f90wrap/scripts/f2py_f90wrap.py).
+SIGINT_SET = "_npy_sig_save = PyOS_setsig(SIGINT, f90wrap_abort_int_handler);"
+SIGINT_RESTORE = "PyOS_setsig(SIGINT, _npy_sig_save);"
 
 
 def mark_threadsafe(path):
@@ -56,13 +59,34 @@ def main(argv):
                         raise SystemExit(f"{name}: no wrapper routine marked threadsafe")
         return rc
     if tool == "f2py":
+        import numpy.f2py
         from f90wrap.scripts import f2py_f90wrap
 
+        f2py_main = numpy.f2py.main
+
+        def f2py_main_without_sigint_trap():
+            # f2py-f90wrap has patched f2py's rules by now: drop the Ctrl-C trap it puts
+            # around every Fortran call (a SIGINT handler that longjmps to one global jmp_buf).
+            # With the GIL released the jump lands without the GIL, or in another thread's
+            # call, and crashes (issue 15); Python's own handler then stays in place, and a long
+            # plan is stopped through the core's control array instead (flight._solve).
+            rules = numpy.f2py.rules.routine_rules
+            rules["body"] = (rules["body"].replace(SIGINT_SET, "_npy_sig_save = NULL;")
+                             .replace(SIGINT_RESTORE, "(void)_npy_sig_save;"))
+            return f2py_main()
+
+        numpy.f2py.main = f2py_main_without_sigint_trap
         sys.argv = ["f2py-f90wrap", "-m", "_core", "--lower", "--f2cmap", kind_map, *sources]
         try:
             f2py_f90wrap.main()
         except SystemExit as exc:  # numpy.f2py ends with sys.exit on some paths
-            return exc.code or 0
+            if exc.code:
+                return exc.code
+        finally:
+            numpy.f2py.main = f2py_main
+        with open("_coremodule.c") as fh:
+            if SIGINT_SET in fh.read():
+                raise SystemExit("_coremodule.c: the f2py-f90wrap SIGINT trap is still there")
         return 0
     raise SystemExit(f"unknown tool {tool!r}")
 

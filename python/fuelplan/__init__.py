@@ -5,8 +5,8 @@ from importlib import metadata as _metadata
 
 from .aircraft import Aircraft, available_aircraft, load_aircraft
 from .errors import (AircraftError, FlightInputError, FuelplanError, InfeasibleFlightError,
-                     MissingExtraError)
-from .flight import Flight, Plan, Update, UpdatedPath, Waypoint, Weather, plan
+                     MissingExtraError, PlanCancelledError)
+from .flight import Flight, Plan, Progress, Update, UpdatedPath, Waypoint, Weather, plan
 from .flightfile import FlightFile, load_flight, load_flight_file, parse_flight, parse_flight_file
 from .batch import plan_many
 from .fuel import (density_from_temperature, idle_fuel_flow, isa_density, max_fuel_flow,
@@ -22,11 +22,11 @@ except _metadata.PackageNotFoundError:  # pragma: no cover (a source tree not in
 
 __all__ = [
     "Route", "RoutePoint", "RoutePlan", "load_route", "parse_route", "plan_route",
-    "Flight", "Plan", "Update", "UpdatedPath", "Waypoint", "Weather", "plan",
+    "Flight", "Plan", "Progress", "Update", "UpdatedPath", "Waypoint", "Weather", "plan",
     "FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file", "plan_many",
     "Aircraft", "available_aircraft", "load_aircraft",
     "AircraftError", "FlightInputError", "FuelplanError", "InfeasibleFlightError",
-    "MissingExtraError", "density_from_temperature", "idle_fuel_flow", "isa_density", "max_fuel_flow",
+    "MissingExtraError", "PlanCancelledError", "density_from_temperature", "idle_fuel_flow", "isa_density", "max_fuel_flow",
     "pressure_altitude", "segment_burn",
     "read_fb", "load_fb", "stations", "Bulletin", "Station", "StationForecast", "WindLevel",
 ]

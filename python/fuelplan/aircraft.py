@@ -10,6 +10,7 @@ which constants an engine form needs; this module only reads and names them.
 from __future__ import annotations
 
 import sys
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -17,7 +18,7 @@ import numpy as np
 
 from . import _wrapped
 from ._data import data_path
-from .errors import AircraftError, check_status
+from .errors import AircraftError, FlightInputError, check_status
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -80,9 +81,25 @@ class Aircraft:
     ac: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        if self.engine not in ENGINES:
+        from .validation import Number, aircraft_constants_problem, shorten, validate
+
+        if not isinstance(self.name, str):
+            raise AircraftError(f"name: {shorten(self.name)} should be a text")
+        if not isinstance(self.engine, str) or self.engine not in ENGINES:
             raise AircraftError(
-                f"engine: unknown engine form {self.engine!r} (expected one of {sorted(ENGINES)})")
+                f"engine: unknown engine form {shorten(self.engine)} (expected one of {sorted(ENGINES)})")
+        if not isinstance(self.constants, Mapping):
+            raise AircraftError(f"constants: {shorten(self.constants)} should be a table of constants")
+        if not isinstance(self.ridge, Mapping):
+            raise AircraftError(f"ridge: {shorten(self.ridge)} should be a table")
+        try:
+            for key, value in self.constants.items():
+                validate(value, Number(), ("constants", str(key)))
+        except FlightInputError as exc:
+            raise AircraftError(str(exc)) from None
+        problem = aircraft_constants_problem(self.engine, self.constants)
+        if problem:
+            raise AircraftError(f"constants.{problem[0][0]}: {problem[1]}")
         code = ENGINES[self.engine]
         known = set(CONSTANT_NAMES)
         unknown = sorted(set(self.constants) - known)
@@ -115,32 +132,31 @@ class Aircraft:
 
     @classmethod
     def from_toml(cls, path: str | Path) -> "Aircraft":
-        """Read an aircraft file; a missing or unknown constant is an :class:`AircraftError`."""
-        path = Path(path)
+        """Read an aircraft file, checked against :data:`fuelplan.validation.AIRCRAFT_FILE`
+        (types, Appendix A's signs); a missing or unknown constant is an :class:`AircraftError`."""
+        from .validation import AIRCRAFT_FILE, Locator, Table, Text, read_text, toml_error, validate
+
         try:
-            with path.open("rb") as fh:
-                doc = tomllib.load(fh)
-        except FileNotFoundError:
-            raise AircraftError(f"aircraft: no file {path}") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise AircraftError(f"aircraft: {path}: {exc}") from None
-        for key in ("name", "engine", "constants"):
-            if key not in doc:
-                raise AircraftError(f"{key}: missing in aircraft file {path}")
-        constants = dict(doc["constants"])
-        for phase, row in doc.get("max_fuel_flow", {}).items():
-            if phase.upper() not in _PHASES:
-                raise AircraftError(f"max_fuel_flow.{phase}: unknown phase in {path}")
+            text, path = read_text(path, "aircraft")
+            source = str(path)
+            try:
+                doc = tomllib.loads(text)
+            except tomllib.TOMLDecodeError as exc:
+                raise AircraftError(str(toml_error(f"aircraft: {source}", exc))) from None
+            except RecursionError:
+                raise AircraftError(f"aircraft: {source}: not valid TOML: brackets nested too deeply") from None
+            schema = Table({**AIRCRAFT_FILE.fields, "engine": Text(choices=tuple(ENGINES))})
+            clean = validate(doc, schema, (), {}, Locator(text, source))
+        except AircraftError:
+            raise
+        except FlightInputError as exc:
+            raise AircraftError(str(exc)) from None
+        constants = dict(clean["constants"])
+        for phase, row in clean.get("max_fuel_flow", {}).items():
             for key, value in row.items():
                 constants[f"{key}_{phase.upper()}"] = value
-        for key, value in constants.items():
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise AircraftError(f"{key}: not a number in {path}")
-        ridge = doc.get("ridge", {})
-        if not isinstance(ridge, dict):
-            raise AircraftError(f"ridge: should be a table in {path}")
-        return cls(name=str(doc["name"]), engine=str(doc["engine"]), constants=constants,
-                   source=str(doc.get("source", path)), ridge=dict(ridge))
+        return cls(name=clean["name"], engine=clean["engine"], constants=constants,
+                   source=clean.get("source", source), ridge=dict(clean.get("ridge", {})))
 
 
 def available_aircraft() -> list[str]:
@@ -150,12 +166,29 @@ def available_aircraft() -> list[str]:
 
 def load_aircraft(name_or_path: str | Path) -> Aircraft:
     """An aircraft by shipped name (``"king_air_200"``, ``"cessna_421c"``) or file path."""
+    from .validation import PATH_NAME_MAX, shorten
+
+    if isinstance(name_or_path, Aircraft):
+        return name_or_path
+    if not isinstance(name_or_path, (str, Path)):
+        raise AircraftError(f"aircraft: {shorten(name_or_path)} should be a shipped aircraft's name or a path")
+    text = str(name_or_path)
     path = Path(name_or_path)
-    if path.suffix == ".toml" or path.exists():
+    if (not text.strip() or len(text) > PATH_NAME_MAX or "\x00" in text
+            or any(len(part) > 255 for part in path.parts)):
+        raise AircraftError(f"aircraft: {shorten(text)} is not an aircraft name or file")
+    try:
+        exists = path.exists()
+    except OSError:
+        exists = False
+    if path.suffix == ".toml" or exists:
         return Aircraft.from_toml(path)
+    if not text.replace("_", "").replace("-", "").isalnum():
+        raise AircraftError(f"aircraft: unknown aircraft {shorten(text)} (shipped: "
+                            f"{', '.join(available_aircraft())}; or give a path to a .toml file)")
     shipped = data_path("aircraft", f"{name_or_path}.toml")
     if not shipped.exists():
         raise AircraftError(
-            f"aircraft: unknown aircraft {str(name_or_path)!r} "
+            f"aircraft: unknown aircraft {shorten(text)} "
             f"(shipped: {', '.join(available_aircraft())}; or give a path to a .toml file)")
     return Aircraft.from_toml(shipped)

@@ -55,22 +55,53 @@ def _cmd_apple2(args) -> int:
     from .apple2 import EndOfInput, run_session
 
     try:
-        run_session(sys.stdin, sys.stdout, sys.stderr, aircraft=args.aircraft, mode=args.mode)
+        run_session(sys.stdin, sys.stdout, sys.stderr, aircraft=args.aircraft, mode=args.mode,
+                    progress=_progress)
     except EndOfInput as exc:
         print(f"fuelplan apple2: {exc}", file=sys.stderr)
         return 1
     return 0
 
 
+def _progress(p) -> None:
+    """A long solve's progress on standard error (issue 15): one line a second, rewritten in
+    place on a terminal."""
+    if p.done and p.stopped:
+        text = f"fuelplan: stopped in stage {min(p.stage + 1, p.stages)} of {p.stages} after {p.elapsed:.0f} s"
+    elif p.done:
+        text = f"fuelplan: planned {p.stages} stages in {p.elapsed:.0f} s"
+    else:
+        share = f", {100.0 * p.state / p.states:.0f}% of its {p.states} states" if p.states else ""
+        text = (f"fuelplan: planning, stage {min(p.stage + 1, p.stages)} of {p.stages}{share}, "
+                f"{p.elapsed:.0f} s (Ctrl-C stops)")
+    if sys.stderr.isatty():
+        print(f"\r{text}\033[K", end="\n" if p.done else "", file=sys.stderr, flush=True)
+    else:
+        print(text, file=sys.stderr, flush=True)
+
+
 def _plot_file(args) -> Path | None:
-    """The --plot file, its suffix checked before any work is done."""
+    """The --plot file, its suffix and directory checked before any work is done."""
     if not getattr(args, "plot", None):
         return None
-    from .plots import _check_suffix
+    from .validation import check_plot_path
 
-    path = Path(args.plot)
-    _check_suffix(path)
-    return path
+    return check_plot_path(args.plot)
+
+
+def add_memory_limit(parser) -> None:
+    """--memory-limit SIZE on a command that plans (docs/errors.md, "Sizes")."""
+    from .validation import parse_size
+
+    def size(text):
+        try:
+            return parse_size(text)
+        except FuelplanError as exc:
+            raise argparse.ArgumentTypeError(str(exc).split(": ", 1)[-1]) from None
+
+    parser.add_argument("--memory-limit", type=size, default=None, metavar="SIZE",
+                        help="the most memory the node grid may take, e.g. 4G or 512M "
+                        "(default 1G; the plan is refused before anything is allocated)")
 
 
 def _cmd_plan(args) -> int:
@@ -82,10 +113,9 @@ def _cmd_plan(args) -> int:
 
     if args.plane is not None and args.method != "restricted-move":
         raise FuelplanError("--plane: the restricted-move plane needs --method restricted-move")
-    try:
-        text = Path(args.flight).read_text()
-    except (FileNotFoundError, IsADirectoryError, UnicodeDecodeError):
-        text = ""
+    from .validation import read_text
+
+    text, _ = read_text(args.flight, "flight")  # every way a path or its bytes can fail: one line
     if is_route_file(text):
         return _plan_route(args)
     if args.mode == "physical":
@@ -103,7 +133,7 @@ def _cmd_plan(args) -> int:
 
         missing = ridge_missing(flight.aircraft)
     if args.method == "restricted-move" and not missing:
-        status = _plan_restricted_move(args, flight, plot)
+        status = _plan_restricted_move(args, file, flight, plot)
         if tail:
             print(f"fuelplan: {tail.note}", file=sys.stderr)
         return status
@@ -122,7 +152,8 @@ def _cmd_plan(args) -> int:
         arrival = plan_arrival_time(flight, arrival_time, file.updates, file.departure_weight)
         result = arrival.plan
     else:
-        result = plan(flight, updates=file.updates, departure_weight=file.departure_weight)
+        result = plan(flight, updates=file.updates, departure_weight=file.departure_weight,
+                      memory_limit=args.memory_limit, progress=_progress)
     if args.json:
         doc = export.plan_json(result)
         if missing:
@@ -189,14 +220,18 @@ def _plan_route(args) -> int:
     return 0
 
 
-def _plan_restricted_move(args, flight, plot: Path | None) -> int:
-    """`fuelplan plan FLIGHT --method restricted-move`."""
+def _plan_restricted_move(args, file, flight, plot: Path | None) -> int:
+    """`fuelplan plan FLIGHT --method restricted-move`, with a warning on stderr for what of
+    the file the planner does not use (FIDELITY F-69)."""
     import numpy as np
 
     from . import export, report
-    from .section7 import ComparisonRow, MethodComparison, plan_restricted_move
+    from .section7 import ComparisonRow, MethodComparison, plan_restricted_move, restricted_move_ignored
 
-    result = plan_restricted_move(flight, args.plane or PLANE)
+    plane = args.plane or PLANE
+    for what in restricted_move_ignored(file, plane):
+        print(f"fuelplan: warning: --method restricted-move ignores {what}", file=sys.stderr)
+    result = plan_restricted_move(flight, plane)
     if args.json:
         print(json.dumps(export.restricted_json(result), indent=1))
     elif args.csv:
@@ -221,7 +256,8 @@ def _cmd_compare(args) -> int:
 
     plot = _plot_file(args)
     flight = load_flight(args.flight)
-    cmp = compare_methods(flight, args.plane, profile=args.profile)
+    cmp = compare_methods(flight, args.plane, profile=args.profile, memory_limit=args.memory_limit,
+                          progress=_progress)
     if args.json:
         print(json.dumps(export.method_comparison_json(cmp), indent=1))
     else:
@@ -451,15 +487,20 @@ def _cmd_batch(args) -> int:
 
 
 def _plane(text: str) -> tuple[int, int]:
-    """--plane NKxNP (or N for N x N): the restricted-move plane of Section 7, in nodes."""
+    """--plane NKxNP (or N for N x N): the restricted-move plane of Section 7, in nodes,
+    each side 2 to 99 (the core's limit)."""
+    from .section7 import MAX_PLANE
+    from .validation import shorten
+
     try:
-        parts = [int(x) for x in text.lower().split("x")]
+        parts = [int(x) for x in text.lower().split("x")] if len(text) < 40 else []
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not NKxNP, e.g. 10x10") from None
+        parts = []
     if len(parts) == 1:
         parts *= 2
-    if len(parts) != 2 or min(parts) < 2:
-        raise argparse.ArgumentTypeError(f"{text!r}: a plane of NKxNP nodes, each 2 at least")
+    if len(parts) != 2 or min(parts) < 2 or max(parts) > MAX_PLANE:
+        raise argparse.ArgumentTypeError(f"{shorten(text)}: a plane of NKxNP nodes, each 2 to {MAX_PLANE}, "
+                                         "e.g. 10x10")
     return parts[0], parts[1]
 
 
@@ -643,8 +684,19 @@ def _add_energy_state_parser(sub) -> None:
     p.set_defaults(func=_cmd_energy_state)
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with its errors on one line (status 2), as every other error."""
+
+    def error(self, message):
+        from .validation import shorten
+
+        if len(message) > 300:
+            message = shorten(message)
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="fuelplan",
         description="Fuel-efficient flight planning after NASA CR-3533 (1982).")
     from . import __version__
@@ -701,6 +753,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the least-fuel plan arriving no later than MINUTES after departure (a search on the "
                    "cost index; default: the file's arrival_time)")
     p.add_argument("--db", metavar="PATH", help=_DB_HELP)
+    add_memory_limit(p)
     p.set_defaults(func=_cmd_plan)
 
     p = sub.add_parser("tables", help="reproduce the fuel-model accuracy checks, Tables B-2 and B-4",
@@ -721,6 +774,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE",
                    help="draw both profiles on one picture (.png or .svg; needs fuelplan[plot])")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    add_memory_limit(p)
     p.set_defaults(func=_cmd_compare)
 
     p = sub.add_parser("performance", help="level-flight performance table of an aircraft (ISA)",
@@ -868,5 +922,8 @@ def main(argv: list[str] | None = None) -> int:
     except FuelplanError as exc:
         print(f"fuelplan: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # Ctrl-C: a long solve was stopped cleanly (flight.plan)
+        print("fuelplan: interrupted", file=sys.stderr)
+        return 130
     except BrokenPipeError:  # pragma: no cover
         return 0

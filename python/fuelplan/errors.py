@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["FuelplanError", "FlightInputError", "AircraftError", "InfeasibleFlightError",
+__all__ = ["FuelplanError", "FlightInputError", "AircraftError", "InfeasibleFlightError", "PlanCancelledError",
            "MissingExtraError", "LogbookError", "check_status"]
 
 
@@ -20,6 +20,11 @@ class AircraftError(FlightInputError):
 
 class InfeasibleFlightError(FuelplanError):
     """No path through the node matrix satisfies the constraints of Section 4.3."""
+
+
+class PlanCancelledError(FuelplanError):
+    """A long solve was stopped through its control array (Ctrl-C: flight.plan raises
+    KeyboardInterrupt itself); the message says the stage it stopped in."""
 
 
 class LogbookError(FlightInputError):
@@ -53,7 +58,8 @@ globals().update(STATUS_CODES)
 FP_OK = STATUS_CODES["FP_OK"]
 
 # Which exception each code raises; a code not named here is a FlightInputError.
-_RAISES = {"FP_ERR_AIRCRAFT": AircraftError, "FP_ERR_INFEASIBLE": InfeasibleFlightError}
+_RAISES = {"FP_ERR_AIRCRAFT": AircraftError, "FP_ERR_INFEASIBLE": InfeasibleFlightError,
+           "FP_ERR_CANCELLED": PlanCancelledError}
 _EXCEPTION = {code: _RAISES.get(name, FlightInputError) for name, code in STATUS_CODES.items()
               if code != FP_OK}
 

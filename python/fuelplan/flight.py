@@ -8,8 +8,12 @@ validates the shape of the inputs and presents the results.
 
 from __future__ import annotations
 
-import math
+import signal
+import threading
+import time
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
+from pathlib import Path
 from typing import Sequence, Union
 
 import numpy as np
@@ -17,8 +21,11 @@ import numpy as np
 from . import _wrapped
 from .aircraft import Aircraft, load_aircraft
 from .errors import FlightInputError, check_status
+from .validation import (FLIGHT_API, FLIGHT_FILE, MAX_DISTANCE_NODES, UPDATES, WAYPOINT_FIELDS, WEATHER,
+                         WEATHER_FIELDS, Integer, Number, Rule, Text, check_fields, check_memory, check_value,
+                         context, format_path, shorten, validate)
 
-__all__ = ["Weather", "Waypoint", "Flight", "Update", "Plan", "UpdatedPath", "plan", "MODES",
+__all__ = ["Weather", "Waypoint", "Flight", "Update", "Plan", "UpdatedPath", "plan", "MODES", "Progress",
            "W_UNREACHABLE"]
 
 _api = _wrapped.Fuelplan_Api
@@ -90,15 +97,43 @@ def _options(flight: "Flight", **extra) -> np.ndarray:
     return np.array([float(values[name]) for name in OPTION_NAMES], dtype=np.float64)
 
 
-def _number(field_name: str, value, *, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise FlightInputError(f"{field_name}: {value!r} is not a number")
-    value = float(value)
-    if not math.isfinite(value):
-        raise FlightInputError(f"{field_name}: {value!r} is not a finite number")
-    if positive and value <= 0.0:
-        raise FlightInputError(f"{field_name}: {value!r} must be positive")
-    return value
+def _prefixed(path: tuple, exc: FlightInputError) -> FlightInputError:
+    """The same error with the path of the item it came from in front of its key."""
+    return type(exc)(f"{format_path(path)}.{exc}" if str(exc)[:1].isalpha() else f"{format_path(path)}{exc}")
+
+
+def _weather(w, path: tuple) -> "Weather":
+    if isinstance(w, Weather):
+        return w
+    if isinstance(w, Mapping):
+        try:
+            return Weather(**validate(w, WEATHER, ()))
+        except FlightInputError as exc:
+            raise _prefixed(path, exc) from None
+    raise FlightInputError(f"{format_path(path)}: {shorten(w)} should be a Weather")
+
+
+def _waypoint(w, path: tuple) -> "Waypoint":
+    if isinstance(w, Mapping):
+        unknown = sorted(set(w) - set(WAYPOINT_FIELDS), key=str)
+        if unknown:
+            raise FlightInputError(f"{format_path(path + (str(unknown[0]),))}: unknown key")
+        missing = [k for k in ("distance", "heading", "variation", "weather") if k not in w]
+        if missing:
+            raise FlightInputError(f"{format_path(path + (missing[0],))}: missing key")
+        try:
+            return Waypoint(**w)
+        except FlightInputError as exc:
+            raise _prefixed(path, exc) from None
+    raise FlightInputError(f"{format_path(path)}: {shorten(w)} should be a Waypoint")
+
+
+def _check_waypoints(waypoints, ctx) -> None:
+    """At least two, at most one a distance node, the first at 0 nmi, increasing by LEG_MIN."""
+    rule = FLIGHT_FILE.fields["waypoints"]
+    validate(list(waypoints), Rule("array", item=Rule("any_object"), min_items=rule.min_items,
+                                   max_items=rule.max_items, check=rule.check, why=rule.why),
+             ("waypoints",), ctx)
 
 
 @dataclass(frozen=True)
@@ -111,10 +146,8 @@ class Weather:
     temperature: float     #: degrees Fahrenheit
 
     def __post_init__(self):
-        for name in ("altitude", "wind_direction", "wind_speed", "temperature"):
-            object.__setattr__(self, name, _number(name, getattr(self, name)))
-        if self.wind_speed < 0:
-            raise FlightInputError(f"wind_speed: {self.wind_speed!r} must not be negative")
+        for name, value in check_fields(self, WEATHER_FIELDS).items():
+            object.__setattr__(self, name, value)
 
 
 @dataclass(frozen=True)
@@ -131,13 +164,15 @@ class Waypoint:
 
     def __post_init__(self):
         for name in ("distance", "heading", "variation"):
-            object.__setattr__(self, name, _number(name, getattr(self, name)))
-        if self.distance < 0:
-            raise FlightInputError(f"distance: {self.distance!r} nmi must not be negative")
-        weather = tuple(w if isinstance(w, Weather) else Weather(**w) for w in self.weather)
+            object.__setattr__(self, name, validate(getattr(self, name), WAYPOINT_FIELDS[name], (name,)))
+        weather = self.weather
+        if isinstance(weather, list):
+            weather = tuple(weather)
+        if not isinstance(weather, tuple):
+            raise FlightInputError(f"weather: {shorten(weather)} should be a list of Weather")
         if not weather:
             raise FlightInputError("weather: a waypoint needs weather at one altitude at least")
-        object.__setattr__(self, "weather", weather)
+        object.__setattr__(self, "weather", tuple(_weather(w, ("weather", i)) for i, w in enumerate(weather)))
 
 
 NodeSpec = Union[int, Sequence[float]]
@@ -174,35 +209,29 @@ class Flight:
     arrival_time: float | None = None
 
     def __post_init__(self):
-        if isinstance(self.aircraft, str):
+        if isinstance(self.aircraft, (str, Path)):
             object.__setattr__(self, "aircraft", load_aircraft(self.aircraft))
         if not isinstance(self.aircraft, Aircraft):
-            raise FlightInputError(f"aircraft: {self.aircraft!r} is not an aircraft")
-        if self.mode not in MODES:
-            raise FlightInputError(f"mode: {self.mode!r} is not one of {sorted(MODES)}")
-        if len(self.title) > 25:
-            raise FlightInputError("title: 25 characters or less (E.1.2 item 1)")
-        for name in ("service_ceiling", "departure_altitude", "departure_velocity",
-                     "arrival_altitude", "arrival_velocity", "landing_weight",
-                     "climb_gradient", "two_percent", "cost_index"):
-            object.__setattr__(self, name, _number(name, getattr(self, name)))
-        if self.cost_index < 0.0:
-            raise FlightInputError(f"cost_index: {self.cost_index!r} lb/h must not be negative")
-        if self.arrival_time is not None:
-            object.__setattr__(self, "arrival_time", _number("arrival_time", self.arrival_time, positive=True))
-        for name in ("altitude_nodes", "velocity_nodes"):
-            spec = getattr(self, name)
-            if isinstance(spec, (int, np.integer)) and not isinstance(spec, bool):
-                object.__setattr__(self, name, int(spec))
-            else:
-                try:
-                    values = tuple(_number(f"{name}[{i}]", x) for i, x in enumerate(spec))
-                except TypeError:
-                    raise FlightInputError(f"{name}: {spec!r} is neither a count nor a list") from None
-                object.__setattr__(self, name, values)
-        if isinstance(self.distance_nodes, bool) or not isinstance(self.distance_nodes, (int, np.integer)):
-            raise FlightInputError(f"distance_nodes: {self.distance_nodes!r} is not a count")
-        waypoints = tuple(w if isinstance(w, Waypoint) else Waypoint(**w) for w in self.waypoints)
+            raise FlightInputError(f"aircraft: {shorten(self.aircraft)} is not an aircraft")
+        ctx = context(self.aircraft)
+        ctx["ceiling"] = check_value("service_ceiling", self.service_ceiling, FLIGHT_API["service_ceiling"], ctx)
+        if isinstance(self.distance_nodes, (int, np.integer)) and not isinstance(self.distance_nodes, bool) \
+                and 2 <= self.distance_nodes <= MAX_DISTANCE_NODES:
+            ctx["P"] = int(self.distance_nodes)
+        for name, value in check_fields(self, FLIGHT_API, ctx).items():
+            object.__setattr__(self, name, tuple(value) if isinstance(value, list) else value)
+        validate(self.mode, Text(choices=tuple(MODES)), ("mode",))
+        if self.arrival_time is not None:  # issue 10
+            object.__setattr__(self, "arrival_time", validate(self.arrival_time, FLIGHT_FILE.fields["arrival_time"],
+                                                              ("arrival_time",)))
+        waypoints = self.waypoints
+        if isinstance(waypoints, list):
+            waypoints = tuple(waypoints)
+        if not isinstance(waypoints, tuple):
+            raise FlightInputError(f"waypoints: {shorten(waypoints)} should be a list of Waypoint")
+        waypoints = tuple(w if isinstance(w, Waypoint) else _waypoint(w, ("waypoints", i))
+                          for i, w in enumerate(waypoints))
+        _check_waypoints(waypoints, ctx)
         object.__setattr__(self, "waypoints", waypoints)
 
     @property
@@ -225,6 +254,14 @@ class Update:
     weight: float | None = None
     altitude: float | None = None
     velocity: float | None = None
+
+    def __post_init__(self):
+        # the types here; the bounds (OEW..MTOW, VS..VNE, the ceiling, 1..P) when planned
+        object.__setattr__(self, "node", validate(self.node, Integer(1), ("node",)))
+        for name in ("weight", "altitude", "velocity"):
+            value = getattr(self, name)
+            if value is not None:
+                object.__setattr__(self, name, validate(value, Number(), (name,)))
 
 
 @dataclass(frozen=True)
@@ -330,7 +367,10 @@ class Plan:
 
     def update(self, updates: Sequence[Update] = (), departure_weight: float | None = None) -> UpdatedPath:
         """Section 5: recompute the burn along the path with the given updates."""
-        return plan(self.flight, updates=updates, departure_weight=departure_weight).updated
+        result = plan(self.flight, updates=updates, departure_weight=departure_weight).updated
+        if result is None:
+            raise FlightInputError("updates: no update and no departure weight given (Section 5)")
+        return result
 
     def to_dataframe(self):
         """The path as a pandas DataFrame (the optional extra ``fuelplan[dataframe]``)."""
@@ -347,29 +387,151 @@ class Plan:
         })
 
 
+def _updates(flight: "Flight", updates, departure_weight) -> tuple:
+    """The updates and departure weight checked against the aircraft and the flight
+    (:data:`fuelplan.validation.UPDATES`): weights OEW..MTOW, speeds VS..VNE, altitudes up
+    to the service ceiling, nodes 1..P increasing."""
+    if isinstance(updates, (str, bytes, Mapping)) or not isinstance(updates, (list, tuple)):
+        raise FlightInputError(f"updates: {shorten(updates)} should be a list of Update (() for none)")
+    ctx = context(flight.aircraft, ceiling=flight.service_ceiling, P=int(flight.distance_nodes))
+    if departure_weight is not None:
+        departure_weight = validate(departure_weight, FLIGHT_FILE.fields["departure_weight"],
+                                    ("departure_weight",), ctx)
+    rows = []
+    for i, u in enumerate(updates):
+        if isinstance(u, Update):
+            rows.append({k: getattr(u, k) for k in ("node", "weight", "altitude", "velocity")
+                         if getattr(u, k) is not None})
+        elif isinstance(u, Mapping):
+            rows.append(dict(u))
+        else:
+            raise FlightInputError(f"updates[{i}]: {shorten(u)} should be an Update")
+    clean = validate(rows, UPDATES, ("updates",), ctx)
+    return tuple(Update(**row) for row in clean), departure_weight
+
+
 def _update_arrays(p: int, updates: Sequence[Update], departure_weight: float | None):
     h = np.full(p, np.nan)
     v = np.full(p, np.nan)
     w = np.full(p, np.nan)
     if departure_weight is not None:
-        w[0] = _number("departure_weight", departure_weight, positive=True)
-    last = 0
+        w[0] = departure_weight
     for u in updates:
-        if not isinstance(u, Update):
-            u = Update(**u)
-        if isinstance(u.node, bool) or not isinstance(u.node, (int, np.integer)) or not 1 <= u.node <= p:
-            raise FlightInputError(f"updates.node: {u.node!r} is not a distance node 1..{p}")
-        if u.node <= last:
-            raise FlightInputError(
-                f"updates.node: {u.node} must be greater than the previous node updated ({last}) (E.1.2)")
-        last = u.node
         if u.weight is not None:
-            w[u.node - 1] = _number("updates.weight", u.weight, positive=True)
+            w[u.node - 1] = u.weight
         if u.altitude is not None:
-            h[u.node - 1] = _number("updates.altitude", u.altitude)
+            h[u.node - 1] = u.altitude
         if u.velocity is not None:
-            v[u.node - 1] = _number("updates.velocity", u.velocity, positive=True)
+            v[u.node - 1] = u.velocity
     return h, v, w
+
+
+# ---- long solves: progress and Ctrl-C (issue 15) -------------------------------------------
+
+#: The length of the core's control array of a plan (fortran/dynamic_program.f90 CTL_*), None
+#: for a core without one. In Python's 0-based order: cancel (set by the caller), stages done,
+#: stages in all (P - 1), states done in the stage being solved, states in it.
+CONTROL_SIZE = int(_api.control_size()) if hasattr(_api, "control_size") else None
+_CANCEL, _STAGE, _STAGES, _STATE, _STATES = range(5)
+#: A solve whose bound on moves evaluated (:func:`evaluation_bound`) exceeds this runs in a
+#: worker thread, so that Ctrl-C stops it and its progress can be shown: about a second at the
+#: core's rate on the dense grid (docs/performance.md, 1.5e8 evaluations a second).
+LONG_SOLVE = 1.5e8
+#: Seconds before a long solve's progress is first shown, then at most once a second.
+PROGRESS_AFTER = 2.0
+#: The stack of a long solve's worker thread, bytes.
+WORKER_STACK = 256 << 20
+_WORKER_STACK_LOCK = threading.Lock()
+
+
+@dataclass(frozen=True)
+class Progress:
+    """How far a long solve is: the dynamic program's stages (Section 4.3 step 3) done of
+    those in all, the states done of the stage being solved, and the seconds elapsed."""
+
+    stage: int
+    stages: int
+    state: int
+    states: int
+    elapsed: float
+    done: bool = False     #: the solve has ended (finished, or stopped)
+    stopped: bool = False  #: it was stopped (Ctrl-C or the cancel event)
+
+
+def evaluation_bound(m: int, n: int, p: int) -> int:
+    """The most moves the dynamic program can evaluate on an m x n x p grid: M N for the
+    last segment and the first, (M N)^2 for each of the P - 3 stages between."""
+    return 2 * m * n + max(p - 3, 0) * (m * n) ** 2
+
+
+def _solve(call, control, progress, long: bool, cancel=None):
+    """Run ``call`` (a core entry that releases the GIL) in a worker thread when the solve is
+    long, or progress or a cancel event is given, so that this thread can show progress and
+    turn Ctrl-C or the event into the core's cancel flag (the core stops at its next state);
+    else call it directly."""
+    if control is None or not (long or progress is not None or cancel is not None):
+        return call()
+    if cancel is not None and cancel.is_set():
+        control[_CANCEL] = 1
+    box: dict = {}
+
+    def work():
+        # Signals go to the main thread, which turns Ctrl-C into the cancel flag: a handler
+        # run on this thread's stack, deep in the core, could overflow it.
+        if hasattr(signal, "pthread_sigmask"):
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+        try:
+            box["result"] = call()
+        except BaseException as exc:  # pragma: no cover - handed to the caller's thread
+            box["error"] = exc
+
+    def report(done=False):
+        progress(Progress(int(control[_STAGE]), int(control[_STAGES]), int(control[_STATE]),
+                          int(control[_STATES]), time.monotonic() - start, done,
+                          stopped=bool(control[_CANCEL])))
+
+    # The core's locals live on the stack (-frecursive, for threads): a large grid needs more
+    # than a thread's default 8 MiB; the stack is reserved, not committed, until used.
+    with _WORKER_STACK_LOCK:
+        old = threading.stack_size(WORKER_STACK)
+        try:
+            worker = threading.Thread(target=work, name="fuelplan-plan", daemon=True)
+            start = time.monotonic()
+            worker.start()
+        finally:
+            threading.stack_size(old)
+    shown = None
+    try:
+        while worker.is_alive():
+            worker.join(0.1)
+            if cancel is not None and cancel.is_set():
+                control[_CANCEL] = 1
+            now = time.monotonic() - start
+            if progress is not None and now >= PROGRESS_AFTER and (shown is None or now - shown >= 1.0):
+                report()
+                shown = now
+    except KeyboardInterrupt:
+        control[_CANCEL] = 1
+        worker.join()
+        if progress is not None and shown is not None:
+            report(done=True)
+        raise
+    if progress is not None and (shown is not None or time.monotonic() - start >= PROGRESS_AFTER):
+        report(done=True)
+    if "error" in box:
+        raise box["error"]
+    return box["result"]
+
+
+def _meaningful(arrays: dict) -> None:
+    """A successful plan's weights, burns and times are finite and positive; anything else
+    means the inputs left the model's domain, and no plan is printed."""
+    for name, values in arrays.items():
+        bad = np.flatnonzero(~(np.isfinite(values) & (values > 0.0)))
+        if bad.size:
+            k = int(bad[0])
+            raise FlightInputError(f"plan: {name}[{k}] = {values[k]!r} is not a positive finite number: "
+                                   "the flight's inputs are outside the fuel model's domain")
 
 
 def _report_form(flight: Flight) -> None:
@@ -380,12 +542,24 @@ def _report_form(flight: Flight) -> None:
                                "(fuelplan.plan_route)")
 
 
-def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float | None = None) -> Plan:
-    """Plan ``flight``: the optimum path of Section 4 and, with updates, Section 5's path."""
+def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float | None = None, *,
+         memory_limit: float | None = None, progress=None, cancel=None) -> Plan:
+    """Plan ``flight``: the optimum path of Section 4 and, with updates, Section 5's path.
+
+    ``memory_limit`` (bytes) bounds the memory the grid may take, checked before anything is
+    allocated (default :data:`fuelplan.validation.DEFAULT_MEMORY_LIMIT`, 1 GiB). A long solve
+    (:data:`LONG_SOLVE`) runs in a worker thread: Ctrl-C (KeyboardInterrupt) stops the core
+    at its next state and is raised here; ``progress``, a function of a :class:`Progress`, is
+    called about once a second after :data:`PROGRESS_AFTER` seconds; ``cancel``, a
+    ``threading.Event``, stops the solve when set (:class:`~fuelplan.PlanCancelledError`)."""
+    if not isinstance(flight, Flight):
+        raise FlightInputError(f"flight: {shorten(flight)} is not a Flight")
     _report_form(flight)
     m, n, p = flight.m, flight.n, int(flight.distance_nodes)
     if m < 2 or n < 2 or p < 2:
         raise FlightInputError(f"nodes: counts must be at least 2 (got {m}, {n}, {p})")
+    check_memory(m, n, p, memory_limit)
+    updates, departure_weight = _updates(flight, updates, departure_weight)
     f64 = np.float64
     alt_given = not isinstance(flight.altitude_nodes, int)
     vel_given = not isinstance(flight.velocity_nodes, int)
@@ -404,7 +578,9 @@ def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float
     upd = [np.zeros(p, dtype=f64) for _ in range(4)]
     upd_seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]
     uh, uv, uw = _update_arrays(p, updates, departure_weight)
-    evals, n2pct, mtow, status, message = _api.plan(
+    control = None if CONTROL_SIZE is None else np.zeros(CONTROL_SIZE, dtype=np.int64)
+    extra = () if control is None else (control,)
+    evals, n2pct, mtow, status, message = _solve(lambda: _api.plan(
         flight.aircraft.engine_code, flight.aircraft.ac,
         _options(flight, altitude_given=int(alt_given), velocity_given=int(vel_given)), alt, vel,
         np.array([w.distance for w in wps], dtype=f64), np.array([w.heading for w in wps], dtype=f64),
@@ -414,12 +590,16 @@ def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float
         np.array([x.wind_speed for x in wx], dtype=f64), np.array([x.temperature for x in wx], dtype=f64),
         uh, uv, uw,
         dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
-        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3])
+        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3], *extra),
+        control, progress, evaluation_bound(m, n, p) > LONG_SOLVE, cancel)
     check_status(status, message)
+    _meaningful({"W(1,1,1)": W[:1, 0, 0], "segment_burn": seg[0], "segment_time": seg[1], "weight": path[3]})
     updated = None
     if updates or departure_weight is not None:
+        _meaningful({"updated segment_burn": upd_seg[0], "updated segment_time": upd_seg[1],
+                     "updated weight": upd[3]})
         updated = UpdatedPath(
-            updates=tuple(u if isinstance(u, Update) else Update(**u) for u in updates),
+            updates=tuple(updates),
             departure_weight=float(upd[3][0]), density_altitude=upd[0], pressure_altitude=upd[2],
             tas=upd[1], segment_burn=upd_seg[0], segment_time=upd_seg[1], weight=upd[3])
     return Plan(

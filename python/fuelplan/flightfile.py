@@ -1,7 +1,8 @@
 """Flight files: TOML, one file a flight, mirroring the Apple II inputs (E.1.2).
 
-A file with an unknown key, a missing key, or a value of the wrong type or sign is refused
-with a :class:`~fuelplan.FlightInputError` naming the key and its line.
+A file with an unknown key, a missing key, or a value of the wrong type or outside its
+physical bounds is refused with a :class:`~fuelplan.FlightInputError` naming the key's full
+path and its line (the rules: :data:`fuelplan.validation.FLIGHT_FILE`).
 
 A file holds a flight and, optionally, Section 5 updates and a new departure weight:
 :func:`load_flight_file` returns all three as a :class:`FlightFile`; :func:`load_flight`
@@ -17,37 +18,16 @@ from pathlib import Path
 from .aircraft import load_aircraft, tomllib
 from .errors import FlightInputError
 from .flight import Flight, Plan, Update, Waypoint, Weather, plan
+from .validation import (FLIGHT_FILE, MAX_DISTANCE_NODES, Locator, Table, context, decode, read_text,
+                         shorten, toml_error, validate)
 
 __all__ = ["FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file"]
 
+
+# ---- the older per-key checker, kept for route.py (issue 17, merged as this layer landed) until
+# its schema moves onto fuelplan.validation's rules as flight files' has (docs/errors.md).
+
 _NUM = (int, float)
-# key: (required, types, sign) where sign is None, "positive" or "nonnegative"
-_TOP = {
-    "title": (True, (str,), None),
-    "aircraft": (True, (str,), None),
-    "mode": (False, (str,), None),
-    "service_ceiling": (True, _NUM, "positive"),
-    "landing_weight": (True, _NUM, "positive"),
-    "departure": (True, (dict,), None),
-    "arrival": (True, (dict,), None),
-    "nodes": (True, (dict,), None),
-    "waypoints": (True, (list,), None),
-    "updates": (False, (list,), None),
-    "departure_weight": (False, _NUM, "positive"),
-    "climb_gradient": (False, _NUM, "positive"),
-    "two_percent": (False, _NUM, "nonnegative"),
-    "cost_index": (False, _NUM, "nonnegative"),     # issue 10: lb of fuel per hour
-    "arrival_time": (False, _NUM, "positive"),      # issue 10: minutes after departure
-}
-_POINT = {"altitude": (True, _NUM, None), "velocity": (True, _NUM, "positive")}
-_NODES = {"altitude": (True, (int, list), None), "velocity": (True, (int, list), None),
-          "distance": (True, (int,), "positive")}
-_WAYPOINT = {"distance": (True, _NUM, "nonnegative"), "heading": (True, _NUM, None),
-             "variation": (True, _NUM, None), "weather": (True, (list,), None)}
-_WEATHER = {"altitude": (True, _NUM, None), "wind_direction": (True, _NUM, None),
-            "wind_speed": (True, _NUM, "nonnegative"), "temperature": (True, _NUM, None)}
-_UPDATE = {"node": (True, (int,), "positive"), "weight": (False, _NUM, "positive"),
-           "altitude": (False, _NUM, None), "velocity": (False, _NUM, "positive")}
 
 
 class _Lines:
@@ -89,14 +69,6 @@ def _check(table: dict, spec: dict, where: str, lines: _Lines, nth: int = 0) -> 
             raise FlightInputError(f"{where}{key}: {value!r} must not be negative ({lines.of(key, nth)})")
 
 
-def _nodes(value, key: str, lines: _Lines):
-    if isinstance(value, list):
-        for x in value:
-            if isinstance(x, bool) or not isinstance(x, _NUM):
-                raise FlightInputError(f"nodes.{key}: {x!r} is not a number ({lines.of(key)})")
-        return [float(x) for x in value]
-    return value
-
 
 @dataclass(frozen=True)
 class FlightFile:
@@ -110,67 +82,84 @@ class FlightFile:
     #: True when the file names no mode, so that ``report`` was assumed (FIDELITY F-52)
     mode_assumed: bool = False
 
-    def plan(self) -> Plan:
+    def plan(self, *, memory_limit: float | None = None) -> Plan:
         """Plan the flight with the file's updates and departure weight."""
-        return plan(self.flight, updates=self.updates, departure_weight=self.departure_weight)
+        return plan(self.flight, updates=self.updates, departure_weight=self.departure_weight,
+                    memory_limit=memory_limit)
+
+
+def _loads(text: str, source: str) -> dict:
+    """TOML text as a document; every way it can fail is one FlightInputError."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise toml_error(source, exc) from None
+    except RecursionError:
+        raise FlightInputError(f"{source}: not valid TOML: brackets nested too deeply") from None
 
 
 def parse_flight_file(text: str, source: str = "<flight>", base: Path | None = None) -> FlightFile:
-    """A :class:`FlightFile` from the text of a flight file; ``base`` is the directory an
-    aircraft file named in it is looked up in."""
-    lines = _Lines(text, source)
+    """A :class:`FlightFile` from the text of a flight file (str, or UTF-8 bytes); ``base`` is
+    the directory an aircraft file named in it is looked up in.
+
+    The file is checked against :data:`fuelplan.validation.FLIGHT_FILE`: every key's type
+    and its physical bounds, the aircraft's (OEW, MTOW, VS, VNE) among them."""
+    if isinstance(text, (bytes, bytearray)):
+        text = decode(bytes(text), source)
+    if not isinstance(text, str):
+        raise FlightInputError(f"flight: {shorten(text)} should be the text of a flight file")
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    lines = Locator(text, source)
+    doc = _loads(text, source)
+    if not isinstance(doc.get("aircraft"), str):
+        validate(doc, Table({"aircraft": FLIGHT_FILE.fields["aircraft"]}, extra=True), (), {}, lines)
+    name = doc["aircraft"]
+    aircraft = name
+    if base is not None and name.strip() and (base / name).suffix == ".toml":
+        try:
+            if (base / name).is_file():
+                aircraft = base / name
+        except (OSError, ValueError):  # a name too long, or with a NUL: load_aircraft says so
+            pass
     try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise FlightInputError(f"{source}: not valid TOML: {exc}") from None
-    _check(doc, _TOP, "", lines)
-    _check(doc["departure"], _POINT, "departure.", lines)
-    _check(doc["arrival"], _POINT, "arrival.", lines)
-    _check(doc["nodes"], _NODES, "nodes.", lines)
-    waypoints = []
-    wx_seen = 0
-    for i, wp in enumerate(doc["waypoints"]):
-        if not isinstance(wp, dict):
-            raise FlightInputError(f"waypoints[{i}]: should be a table ({source})")
-        _check(wp, _WAYPOINT, f"waypoints[{i}].", lines, nth=i)
-        weather = []
-        for j, wx in enumerate(wp["weather"]):
-            if not isinstance(wx, dict):
-                raise FlightInputError(f"waypoints[{i}].weather[{j}]: should be a table ({source})")
-            _check(wx, _WEATHER, f"waypoints[{i}].weather[{j}].", lines, nth=wx_seen)
-            wx_seen += 1
-            weather.append(Weather(**{k: float(v) for k, v in wx.items()}))
-        if not weather:
-            raise FlightInputError(f"waypoints[{i}].weather: a waypoint needs weather ({lines.of('weather', i)})")
-        waypoints.append(Waypoint(float(wp["distance"]), float(wp["heading"]), float(wp["variation"]),
-                                  tuple(weather)))
-    updates = []
-    for i, up in enumerate(doc.get("updates", [])):
-        _check(up, _UPDATE, f"updates[{i}].", lines, nth=i)
-        updates.append(Update(**up))
-    aircraft = doc["aircraft"]
-    if base is not None and (base / aircraft).suffix == ".toml" and (base / aircraft).exists():
-        aircraft = base / aircraft
-    extra = {k: float(doc[k]) for k in ("climb_gradient", "two_percent", "cost_index", "arrival_time") if k in doc}
+        aircraft = load_aircraft(aircraft)
+    except FlightInputError as exc:
+        raise FlightInputError(f"{exc} ({lines.where(('aircraft',))})") from None
+    ctx = context(aircraft)
+    # the counts and the ceiling first: they bound the rest
+    nodes = doc.get("nodes")
+    if isinstance(nodes, dict):
+        nd = nodes.get("distance")
+        if isinstance(nd, int) and not isinstance(nd, bool) and 2 <= nd <= MAX_DISTANCE_NODES:
+            ctx["P"] = nd
+    ceiling = doc.get("service_ceiling")
+    if isinstance(ceiling, (int, float)) and not isinstance(ceiling, bool):
+        ctx["ceiling"] = validate(ceiling, FLIGHT_FILE.fields["service_ceiling"], ("service_ceiling",),
+                                  ctx, lines)
     if doc.get("mode") == "physical":  # FIDELITY F-102
         raise FlightInputError("mode: \"physical\" is the mode of route files ([[route]]); a flight file in the "
-                               f"report's waypoint form is planned in 1982 or report mode ({lines.of('mode')})")
+                               f"report's waypoint form is planned in 1982 or report mode ({lines.where(('mode',))})")
+    clean = validate(doc, FLIGHT_FILE, (), ctx, lines)
+    waypoints = tuple(
+        Waypoint(wp["distance"], wp["heading"], wp["variation"], tuple(Weather(**wx) for wx in wp["weather"]))
+        for wp in clean["waypoints"])
+    updates = tuple(Update(**up) for up in clean.get("updates", []))
+    extra = {k: clean[k] for k in ("climb_gradient", "two_percent", "cost_index", "arrival_time") if k in clean}
+    nodes = clean["nodes"]
     flight = Flight(
-        title=doc["title"], aircraft=load_aircraft(aircraft), mode=doc.get("mode", "report"),
-        service_ceiling=float(doc["service_ceiling"]),
-        departure_altitude=float(doc["departure"]["altitude"]),
-        departure_velocity=float(doc["departure"]["velocity"]),
-        arrival_altitude=float(doc["arrival"]["altitude"]),
-        arrival_velocity=float(doc["arrival"]["velocity"]),
-        landing_weight=float(doc["landing_weight"]),
-        altitude_nodes=_nodes(doc["nodes"]["altitude"], "altitude", lines),
-        velocity_nodes=_nodes(doc["nodes"]["velocity"], "velocity", lines),
-        distance_nodes=doc["nodes"]["distance"], waypoints=tuple(waypoints), **extra)
-    dep = doc.get("departure_weight")
+        title=clean["title"], aircraft=aircraft, mode=clean.get("mode", "report"),
+        service_ceiling=clean["service_ceiling"],
+        departure_altitude=clean["departure"]["altitude"],
+        departure_velocity=clean["departure"]["velocity"],
+        arrival_altitude=clean["arrival"]["altitude"],
+        arrival_velocity=clean["arrival"]["velocity"],
+        landing_weight=clean["landing_weight"],
+        altitude_nodes=nodes["altitude"], velocity_nodes=nodes["velocity"],
+        distance_nodes=nodes["distance"], waypoints=waypoints, **extra)
     # FIDELITY F-52: a file that names no mode is planned in report mode (the report's text),
     # never the 1982 defect; the command line says so with the units it assumed.
-    return FlightFile(flight, tuple(updates), None if dep is None else float(dep), source,
-                      mode_assumed="mode" not in doc)
+    return FlightFile(flight, updates, clean.get("departure_weight"), source, mode_assumed="mode" not in doc)
 
 
 def parse_flight(text: str, source: str = "<flight>", base: Path | None = None) -> Flight:
@@ -180,11 +169,7 @@ def parse_flight(text: str, source: str = "<flight>", base: Path | None = None) 
 
 def load_flight_file(path: str | Path) -> FlightFile:
     """A flight file: its flight, ``[[updates]]`` and ``departure_weight``."""
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise FlightInputError(f"flight: no file {path}") from None
+    text, path = read_text(path, "flight")
     return parse_flight_file(text, str(path), base=path.parent)
 
 

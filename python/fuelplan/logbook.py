@@ -26,6 +26,7 @@ from typing import Callable, Iterable, Sequence
 from .aircraft import Aircraft, load_aircraft
 from .errors import FlightInputError, LogbookError
 from .flight import Flight, Waypoint, Weather
+from .validation import ACTUAL_ROW, read_text, validate
 
 __all__ = ["SCHEMA_VERSION", "MIGRATIONS", "LogbookError", "default_path", "connect", "transaction",
            "migrate", "Actual", "parse_actuals", "read_actuals", "add_flight", "add_actuals",
@@ -422,6 +423,10 @@ def parse_actuals(text: str, source: str = "<actuals>", route_nmi: float | None 
                 raise FlightInputError(f"{col}: {raw} must not be negative at {where}")
             if col == "temperature_c" and x <= -273.15:
                 raise FlightInputError(f"{col}: {raw} deg C is below absolute zero at {where}")
+            try:  # the physical bounds of the column (validation.ACTUAL_ROW, issue 15)
+                x = validate(x, ACTUAL_ROW.fields[col], (col,))
+            except FlightInputError as exc:
+                raise FlightInputError(f"{exc} at {where}") from None
             values[col] = x
         where = lambda col: f"row {line}, column {col} ({source})"  # noqa: E731
         if on_board:
@@ -460,11 +465,7 @@ def parse_actuals(text: str, source: str = "<actuals>", route_nmi: float | None 
 
 
 def read_actuals(path: str | Path, route_nmi: float | None = None) -> list[Actual]:
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except (FileNotFoundError, IsADirectoryError):
-        raise FlightInputError(f"actuals: no file {path}") from None
+    text, path = read_text(path, "actuals")
     return parse_actuals(text, str(path), route_nmi)
 
 

@@ -31,8 +31,11 @@ def _pyplot():
 
 
 def _check_suffix(path: Path) -> None:
-    if path.suffix.lower() not in (".png", ".svg"):
-        raise FlightInputError(f"plot: {path.name}: the file must end in .png or .svg")
+    """A file a plot may be written to: .png or .svg, in a directory that exists
+    (validation.check_plot_path)."""
+    from .validation import check_plot_path
+
+    check_plot_path(path)
 
 
 def fuel_map(plan: Plan) -> np.ndarray:

@@ -255,7 +255,7 @@ def is_route_file(text: str) -> bool:
     """Whether a TOML text is a route file (it has ``[[route]]``) rather than the report's form."""
     try:
         return "route" in tomllib.loads(text)
-    except tomllib.TOMLDecodeError:
+    except (tomllib.TOMLDecodeError, RecursionError):  # the flight file's reader says why
         return False
 
 

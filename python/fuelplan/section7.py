@@ -17,6 +17,7 @@ the commands in cli.py. The readings of the report it rests on are in docs/secti
 from __future__ import annotations
 
 import dataclasses
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -27,7 +28,8 @@ from . import _wrapped
 from ._data import data_path
 from .aircraft import Aircraft
 from .errors import AircraftError, FlightInputError, InfeasibleFlightError, check_status
-from .flight import Flight, Plan, Update, _options, freeze_arrays, plan, unreachable_as_nan
+from .flight import Flight, Plan, Update, _meaningful, _options, freeze_arrays, plan, unreachable_as_nan
+from .validation import DISTANCE_MAX, HANDBOOK_ROW, Integer, Number, read_text, shorten, validate
 
 __all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "PLANE", "POINTS", "RidgeFit", "RestrictedPlan", "MethodComparison",
            "ComparisonRow", "read_handbook", "fit_ridge", "ridge_array", "ridge_missing", "plan_restricted_move",
@@ -61,22 +63,50 @@ def move_count(nk: int, np_: int) -> int:
 
 def read_handbook(path: str | Path = HANDBOOK_TABLE) -> dict[str, np.ndarray]:
     """The columns of a handbook table CSV (distance_nmi, altitude_ft, velocity_kt[, i_d]),
-    comment lines starting with '#'."""
-    path = Path(path)
-    try:
-        lines = [ln for ln in path.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
-    except FileNotFoundError:
-        raise FlightInputError(f"handbook table: no file {path}") from None
-    header = [h.strip() for h in lines[0].split(",")]
+    comment lines starting with '#'. Every row is checked against
+    :data:`fuelplan.validation.HANDBOOK_ROW` (numbers, the atmosphere's band, speeds
+    positive, distances increasing); an empty, ragged or non-numeric table is refused with
+    the row's line."""
+    text, path = read_text(path, "handbook table")
+    name = f"handbook table {shorten(str(path))}"
+    rows = [(number, ln) for number, ln in enumerate(text.splitlines(), start=1)
+            if ln.strip() and not ln.lstrip().startswith("#")]
+    if not rows:
+        raise FlightInputError(f"{name}: empty (a header distance_nmi, altitude_ft, velocity_kt and rows)")
+    header = [h.strip() for h in rows[0][1].split(",")]
     for key in ("distance_nmi", "altitude_ft", "velocity_kt"):
         if key not in header:
-            raise FlightInputError(f"handbook table: {path} has no column {key!r}")
-    try:
-        rows = [[float(x) for x in ln.split(",")] for ln in lines[1:]]
-    except ValueError as exc:
-        raise FlightInputError(f"handbook table: {path}: {exc}") from None
-    cols = {name: np.array([r[i] for r in rows], dtype=np.float64) for i, name in enumerate(header)}
-    return cols
+            raise FlightInputError(f"{name}: has no column {key!r} (line {rows[0][0]})")
+    if len(set(header)) != len(header):
+        raise FlightInputError(f"{name}: a column appears twice (line {rows[0][0]})")
+    unknown = [h for h in header if h not in HANDBOOK_ROW.fields]
+    if unknown:
+        raise FlightInputError(f"{name}: unknown column {shorten(unknown[0])} (line {rows[0][0]})")
+    if len(rows) < 3:
+        raise FlightInputError(f"{name}: {len(rows) - 1} rows; at least 2")
+    if len(rows) > 100_000:
+        raise FlightInputError(f"{name}: {len(rows) - 1} rows; at most 100000")
+    table = []
+    for number, ln in rows[1:]:
+        cells = [c.strip() for c in ln.split(",")]
+        if len(cells) != len(header):
+            raise FlightInputError(f"{name}: line {number} has {len(cells)} columns, the header {len(header)}")
+        row = {}
+        for key, cell in zip(header, cells):
+            try:
+                row[key] = float(cell)
+            except ValueError:
+                raise FlightInputError(f"{key}: {shorten(cell)} is not a number ({name}, line {number})") from None
+        try:
+            table.append(validate(row, HANDBOOK_ROW, (), {}))
+        except FlightInputError as exc:
+            raise FlightInputError(f"{exc} ({name}, line {number})") from None
+    dist = [r["distance_nmi"] for r in table]
+    for k in range(1, len(dist)):
+        if not dist[k] > dist[k - 1]:
+            raise FlightInputError(f"distance_nmi: {dist[k]:g} is not above the row before it ({dist[k - 1]:g}) "
+                                   f"({name}, line {rows[k + 1][0]})")
+    return {key: np.array([r[key] for r in table], dtype=np.float64) for key in header}
 
 
 @dataclass(frozen=True)
@@ -113,9 +143,14 @@ def fit_ridge(table: str | Path = HANDBOOK_TABLE, trip_distance: float | None = 
     """E.3.2: fit the ridge constants to a handbook climb/cruise/descent table (the core does
     the fit). ``trip_distance`` defaults to the table's last distance; ``points`` is the number
     of I_d points (19), ``plane`` the size of the (I_k, I_p) plane (10)."""
+    points = validate(points, Integer(2, MAX_FIT_POINTS, why="the diagonals of the largest plane, 99 x 99"),
+                      ("points",))
+    plane = validate(plane, Integer(2, MAX_PLANE, why="the core's plane limit"), ("plane",))
     cols = read_handbook(table)
     dist, alt, vel = cols["distance_nmi"], cols["altitude_ft"], cols["velocity_kt"]
-    trip = float(dist[-1]) if trip_distance is None else float(trip_distance)
+    trip = float(dist[-1]) if trip_distance is None else validate(
+        trip_distance, Number(0.0, DISTANCE_MAX, "nmi", lo_open=True), ("trip_distance",))
+
     n = len(dist)
     rc = np.zeros(len(RIDGE_NAMES))
     i_d, h_fit, v_fit = np.zeros(n), np.zeros(n), np.zeros(n)
@@ -226,23 +261,61 @@ def _flight_arrays(flight: Flight):
             np.array([x.wind_speed for x in wx], dtype=f64), np.array([x.temperature for x in wx], dtype=f64))
 
 
+#: The restricted-move plane's sides, I_k and I_p (fortran/api.f90 restricted_move_plan).
+MAX_PLANE = 99
+#: The fit's I_d points: at most the diagonals of the largest plane, 2 * 99 - 1.
+MAX_FIT_POINTS = 2 * MAX_PLANE - 1
+
+
+def check_plane(plane) -> tuple[int, int]:
+    """A restricted-move plane (nk, np): two integers 2..99 each (the core's limit), checked
+    before anything is allocated."""
+    if isinstance(plane, (str, bytes)) or not isinstance(plane, (tuple, list)) or len(plane) != 2:
+        raise FlightInputError(f"plane: {shorten(plane)} should be a pair of node counts (nk, np)")
+    side = Integer(2, MAX_PLANE, why="the restricted-move plane's limit")
+    return validate(plane[0], side, ("plane", 0)), validate(plane[1], side, ("plane", 1))
+
+
+def restricted_move_ignored(file, plane: tuple[int, int] = PLANE) -> list[str]:
+    """FIDELITY F-69. What the restricted-move planner does not use of a flight file, for a warning: it has
+    no Section 5 update, and the plane places its own nodes (Section 7.3: the ridge
+    functions give each (I_k, I_p) its altitude and speed, I_d = I_k + I_p - 1 its distance)."""
+    ignored = []
+    flight = file.flight
+    if file.updates or file.departure_weight is not None:
+        ignored.append("[[updates]] and departure_weight (it has no Section 5 update)")
+    nk, np_ = plane
+    if (flight.altitude_nodes, flight.velocity_nodes, flight.distance_nodes) != (np_, nk, nk + np_ - 1):
+        ignored.append(f"[nodes] (its {nk} x {np_} plane places {nk * np_} nodes on {nk + np_ - 1} "
+                       "diagonals by the ridge functions)")
+    return ignored
+
+
 def plan_restricted_move(flight: Flight, plane: tuple[int, int] = PLANE, constrained: bool = False,
                          ridge: np.ndarray | None = None) -> RestrictedPlan:
     """Plan ``flight`` with the restricted-move technique of Section 7 on an nk x np plane.
 
     ``constrained`` applies Section 4.3's constraints (maximum fuel flow, smoothness, the
     flight's climb gradient); ``ridge`` overrides the aircraft's ``[ridge]`` constants (the
-    core's array, :data:`RIDGE_NAMES` order). The flight's node counts are not used."""
+    core's array, :data:`RIDGE_NAMES` order). The flight's node counts and lists are not used,
+    nor a flight file's [[updates]]: the command line warns of them
+    (:func:`restricted_move_ignored`, docs/errors.md)."""
+    if not isinstance(flight, Flight):
+        raise FlightInputError(f"flight: {shorten(flight)} is not a Flight")
     from .flight import _report_form
 
     _report_form(flight)
-    try:
-        nk, np_ = (int(x) for x in plane)
-    except (TypeError, ValueError):
-        raise FlightInputError(f"plane: {plane!r} is not a pair of node counts") from None
-    if nk < 2 or np_ < 2:
-        raise FlightInputError(f"plane: {nk} x {np_}; each side needs 2 nodes at least")
-    rc = ridge_array(flight.aircraft) if ridge is None else np.asarray(ridge, dtype=np.float64)
+    nk, np_ = check_plane(plane)
+    if ridge is None:
+        rc = ridge_array(flight.aircraft)
+    else:
+        try:
+            rc = np.asarray(ridge, dtype=np.float64)
+        except (TypeError, ValueError, OverflowError):
+            raise FlightInputError(f"ridge: {shorten(ridge)} is not an array of {len(RIDGE_NAMES)} numbers") from None
+        if rc.shape != (len(RIDGE_NAMES),):
+            raise FlightInputError(f"ridge: shape {rc.shape}; {len(RIDGE_NAMES)} constants (RIDGE_NAMES)")
+
     q = nk + np_ - 1
     f64 = np.float64
     node_h = np.zeros((nk, np_), dtype=f64, order="F")
@@ -260,6 +333,7 @@ def plan_restricted_move(flight: Flight, plane: tuple[int, int] = PLANE, constra
         *_flight_arrays(flight), node_h, node_v, dist, W, MOVE, kpath, ppath, path[0], path[1], path[2],
         seg[0], seg[1], path[3], rt)
     check_status(status, message)
+    _meaningful({"W(1,1)": W[:1, 0], "segment_burn": seg[0], "segment_time": seg[1], "weight": path[3]})
     used = {name: float(x) for name, x in zip(RIDGE_NAMES, rt) if name not in _UNUSED}
     return RestrictedPlan(
         flight=flight, constrained=bool(constrained), node_altitude=node_h, node_velocity=node_v,
@@ -275,13 +349,36 @@ def fly_profile(flight: Flight, distance: Sequence[float], altitude: Sequence[fl
     the profile, linear in distance between its points, is taken at the Section 4 distance
     nodes and flown as a Section 5 update of every node after the departure, forward from the
     Section 4 plan's W(1,1,1). Returns the plan; its ``updated`` holds the profile's burns."""
+    cols = []
+    for name, values in (("distance", distance), ("altitude", altitude), ("velocity", velocity)):
+        try:
+            a = np.asarray(values, dtype=np.float64)
+        except (TypeError, ValueError, OverflowError):
+            raise FlightInputError(f"profile.{name}: {shorten(values)} is not a list of numbers") from None
+        if a.ndim != 1 or a.size < 2 or not np.all(np.isfinite(a)):
+            raise FlightInputError(f"profile.{name}: {shorten(values)} should be 2 or more finite numbers")
+        cols.append(a)
+    d, h_given, v_given = cols
+    if not (d.size == h_given.size == v_given.size):
+        raise FlightInputError(f"profile: distance, altitude, velocity of different lengths "
+                               f"({d.size}, {h_given.size}, {v_given.size})")
+    if not np.all(np.diff(d) > 0):
+        k = int(np.flatnonzero(~(np.diff(d) > 0))[0]) + 1
+        raise FlightInputError(f"profile.distance[{k}]: {d[k]:g} nmi is not above the one before it "
+                               f"({d[k - 1]:g} nmi)")
     section4 = plan(flight) if section4 is None else section4
-    d = np.asarray(distance, dtype=np.float64)
-    h = np.interp(section4.distance_nodes, d, np.asarray(altitude, dtype=np.float64))
-    v = np.interp(section4.distance_nodes, d, np.asarray(velocity, dtype=np.float64))
+    h = np.interp(section4.distance_nodes, d, h_given)
+    v = np.interp(section4.distance_nodes, d, v_given)
     updates = [Update(node=k + 1, altitude=float(h[k]), velocity=float(v[k]))
                for k in range(1, len(section4.distance_nodes))]
-    return plan(flight, updates=updates)
+    try:
+        return plan(flight, updates=updates)
+    except FlightInputError as exc:
+        # name the profile's point, not the updates it became
+        def point(m):
+            k = int(m.group(1)) + 1
+            return f"profile.{m.group(2)} at {section4.distance_nodes[k]:g} nmi (distance node {k + 1})"
+        raise type(exc)(re.sub(r"updates\[(\d+)\]\.(\w+)", point, str(exc))) from None
 
 
 @dataclass(frozen=True)
@@ -322,19 +419,24 @@ def _section4_row(name: str, p: Plan) -> ComparisonRow:
 
 
 def compare_methods(flight: Flight, plane: tuple[int, int] = PLANE,
-                    profile: str | Path | None = None) -> MethodComparison:
+                    profile: str | Path | None = None, *, memory_limit: float | None = None,
+                    progress=None) -> MethodComparison:
     """Section 4 (as the flight gives it, and with as many distance nodes as the plane has
     diagonals when that differs) against the restricted-move planner without and with
     Section 4.3's constraints (for an aircraft without ``[ridge]`` constants only the Section 4
     rows, and ``missing`` says what Section 7 lacks); with ``profile`` (a handbook table CSV) that profile flown
     through the same fuel model from the Section 4 departure weight (:func:`fly_profile`)."""
+    if not isinstance(flight, Flight):
+        raise FlightInputError(f"flight: {shorten(flight)} is not a Flight")
+    plane = check_plane(plane)
+    cols = read_handbook(profile) if profile is not None else None  # before any plan
     cmp = MethodComparison(flight)
-    s4 = plan(flight)
+    s4 = plan(flight, memory_limit=memory_limit, progress=progress)
     cmp.rows.append(_section4_row("Section 4", s4))
     q = plane[0] + plane[1] - 1
     s4q = None
     if flight.distance_nodes != q:
-        s4q = plan(dataclasses.replace(flight, distance_nodes=q))
+        s4q = plan(dataclasses.replace(flight, distance_nodes=q), memory_limit=memory_limit, progress=progress)
         cmp.rows.append(_section4_row(f"Section 4, P = {q}", s4q))
     cmp.missing = ridge_missing(flight.aircraft) or ""
     for constrained in (() if cmp.missing else (False, True)):
@@ -347,8 +449,7 @@ def compare_methods(flight: Flight, plane: tuple[int, int] = PLANE,
         cmp.rows.append(ComparisonRow(name, rm.fuel, float(np.sum(rm.segment_burn)), rm.time, rm.burn_evaluations,
                              f"{plane[0]} x {plane[1]} ({rm.moves} moves)", rm.distance_nodes,
                              rm.density_altitude, rm.tas))
-    if profile is not None:
-        cols = read_handbook(profile)
+    if cols is not None:
         d = np.concatenate([[0.0], cols["distance_nmi"]])
         h = np.concatenate([[flight.departure_altitude], cols["altitude_ft"]])
         v = np.concatenate([[flight.departure_velocity], cols["velocity_kt"]])
