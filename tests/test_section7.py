@@ -421,7 +421,9 @@ def test_section7_commands_without_ridge_constants_run_section4_and_name_what_is
     # Issue 17: "Any Section 7 command on an aircraft without ridge constants still runs what it
     # can and says what it lacks". The Cessna 421C file has no [ridge] table.
     text = HANDBOOK_FLIGHT.read_text().replace('aircraft = "king_air_200"', 'aircraft = "cessna_421c"')
-    assert 'aircraft = "cessna_421c"' in text
+    # a landing weight the Cessna can have (its MTOW is 7,450 lb; issue 15 refuses more)
+    text = text.replace("landing_weight = 11250.0", "landing_weight = 6500.0")
+    assert 'aircraft = "cessna_421c"' in text and "landing_weight = 6500.0" in text
     path = tmp_path / "c421_300nmi.toml"
     path.write_text(text)
     flight = load_flight(path)
