@@ -90,7 +90,7 @@ def _check_rows(frame, files):
     assert sum(s == "error" for s in status.values()) == 6 + 6 + 6 + 2
     upd = frame[frame["flight"].str.endswith("upd.toml")]
     assert list(upd["status"]) == ["error", "ok"] * 2 + ["error", "error"]
-    assert upd["error"].iloc[0].startswith("updates.node: 12")
+    assert upd["error"].iloc[0].startswith("updates[0].node: 12")  # the full path (issue 15)
     assert frame.loc[frame["flight"].str.endswith("bad.toml"), "error"].str.startswith("landing_weight").all()
     steep = frame["flight"].str.endswith("steep.toml") & (frame["landing_weight"] != 5000.0)
     assert frame.loc[steep, "error"].str.contains("climb gradient").all() and steep.sum() == 4

@@ -18,7 +18,7 @@ from pathlib import Path
 from .aircraft import load_aircraft, tomllib
 from .errors import FlightInputError
 from .flight import Flight, Plan, Update, Waypoint, Weather, plan
-from .validation import (FLIGHT_FILE, MAX_DISTANCE_NODES, Locator, Table, context, decode, read_text,
+from .validation import (FLIGHT_FILE, Locator, Table, context, decode, read_text,
                          shorten, toml_error, validate)
 
 __all__ = ["FlightFile", "load_flight", "load_flight_file", "parse_flight", "parse_flight_file"]
@@ -127,12 +127,9 @@ def parse_flight_file(text: str, source: str = "<flight>", base: Path | None = N
     except FlightInputError as exc:
         raise FlightInputError(f"{exc} ({lines.where(('aircraft',))})") from None
     ctx = context(aircraft)
-    # the counts and the ceiling first: they bound the rest
-    nodes = doc.get("nodes")
-    if isinstance(nodes, dict):
-        nd = nodes.get("distance")
-        if isinstance(nd, int) and not isinstance(nd, bool) and 2 <= nd <= MAX_DISTANCE_NODES:
-            ctx["P"] = nd
+    # The ceiling first: it bounds the altitudes. The distance-node count P is not put in the
+    # context here: the waypoints and update nodes it bounds are checked against the P the
+    # flight is planned with (Flight, plan), which a batch sweep may change after loading.
     ceiling = doc.get("service_ceiling")
     if isinstance(ceiling, (int, float)) and not isinstance(ceiling, bool):
         ctx["ceiling"] = validate(ceiling, FLIGHT_FILE.fields["service_ceiling"], ("service_ceiling",),
