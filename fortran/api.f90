@@ -3,7 +3,9 @@
 !> f2py does not; every value is checked by the module that owns it (fp_aircraft,
 !> fp_fuel_burn, fp_flight, fp_ridge, fp_restricted_move, fp_path), and the planners are
 !> fp_planner's. A flight's scalars come as one options array indexed by fp_flight's OPT_*
-!> (names from flight_option_name), so that new inputs extend the array, not the signatures.
+!> (names from flight_option_name), its waypoints, weather levels, updates and a plan's path
+!> and counts as tables of named columns (table_column_name), so that new inputs extend an
+!> array, not the signatures.
 !> Each wrapper is marked f2py `threadsafe` (tools/generate_wrappers.py): the GIL is released
 !> while the core runs, which keeps no state between calls.
 module fuelplan_api
@@ -14,7 +16,9 @@ module fuelplan_api
   use fp_fuel_burn, only: drag_multiplier_r1, drag_multiplier_r2, segment_burn, max_fuel_flow, check_segments
   use fp_problem, only: i8
   use fp_matrix, only: insert_distance_nodes, strictly_increasing
-  use fp_flight, only: NOPT, option_name
+  use fp_flight, only: NOPT, option_name, NWP, NWX, NUPD, NCNT, TABLE_COUNTS, flight_column_count => table_column_count, &
+    flight_column_name => table_column_name
+  use fp_path, only: NPATH, path_column_name
   use fp_ridge, only: NRIDGE, fit_ridge
   use fp_planner, only: plan_section_4, plan_section_7, check_move_model
   use fp_physical, only: physical_density, density_altitude_of, route_weather, mach_number, &
@@ -24,12 +28,16 @@ module fuelplan_api
   implicit none
   private
 
+  !> The path table's number in table_name (after fp_flight's TABLE_WAYPOINTS .. TABLE_COUNTS).
+  integer, parameter :: TABLE_PATH = TABLE_COUNTS + 1
+
   ! i8 is public so that the generated wrapper, which uses this module whole, sees the kind.
   public :: i8
   public :: aircraft_size, aircraft_constant_name, aircraft_constant_required, check_aircraft, &
     status_last, status_code_name, flight_option_count, flight_option_name, control_size, &
-    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, plan_physical, &
-    restricted_move_plan, ridge_constants_fit, move_model_check
+    fuel_burn, fuel_flow_limit, density_isa, density_actual, pressure_altitude, plan, &
+    restricted_move_plan, ridge_constants_fit, move_model_check, table_count, table_name, table_column_count, &
+    table_column_name
   ! Issue 11 (the B767 and the fitted turbojet): the block at the end of this file.
   public :: aircraft_derive, level_performance, tas_for_mach, jet_ceiling, turbojet_constants_fit, path_speeds
   ! Issue 12 (the standard procedures of Franco et al.): the block at the end of this file.
@@ -214,178 +222,157 @@ contains
   !> Sections 3 to 5 in one call (fp_planner's plan_section_4): check the flight, build the
   !> matrix (4.2), run the dynamic program (4.3 steps 1-3), take the optimum path (step 4) and
   !> its pressure altitudes (step 5), burn it forward from W(1,1,1) (E.1.3 item 11), and fly the
-  !> updated path of Section 5 (E.1.3 item 12). opt(NOPT): the flight's scalars by fp_flight's
-  !> OPT_* (names: flight_option_name). alt_nodes (M) and vel_nodes (N) are read when the
-  !> options altitude_given / velocity_given are 1, else filled. upd_h, upd_v, upd_w (P) hold
-  !> the user's density altitude, speed and weight at a node, NaN where none is given (upd_w(1)
-  !> is a new departure weight). Out, allocated by the caller: dist_nodes (P); w, iop, iflag
-  !> (M,N,P); the path arrays (P); the segment arrays (P-1); mtow_exceeded is 1 when W(1,1,1)
-  !> is above MTOW (E.1.3 item 9). control (NCONTROL, int64) lets the caller follow and stop a
-  !> long solve from another thread while this one runs without the GIL: the core writes the
-  !> stages done and in all (CTL_STAGE, CTL_STAGES) and stops at the next state when the caller
-  !> sets CTL_CANCEL non-zero, returning FP_ERR_CANCELLED.
-  subroutine plan(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
-      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
-      upd_time, upd_weight, control, evals, n2pct, mtow_exceeded, status, message)
+  !> updated path of Section 5 (E.1.3 item 12). A flight crosses as named-column tables
+  !> (names: flight_option_name, table_column_name): opt(NOPT), its scalars by fp_flight's
+  !> OPT_*; waypoints (nwp, WPT_*); wx_count (nwp), each waypoint's weather levels, rows of
+  !> weather (sum(wx_count), WX_*); updates (P, UPDATE_*), the user's density altitude, speed and
+  !> weight at a node, NaN where none is given (row 1's weight: a new departure weight).
+  !> alt_nodes (M) and vel_nodes (N) are read when the options altitude_given /
+  !> velocity_given are 1, else filled. The mode (1982, report, physical) is the option mode;
+  !> the physical mode reads the waypoints' leg bands and hemispheric remainders (F-45..F-47).
+  !> Out, allocated by the caller: dist_nodes (P); w, iop, iflag (M,N,P); nodes (2,P), the
+  !> optimum path's altitude and velocity indices; path and upd_path (P, NPATH), the optimum
+  !> and the updated path by fp_path's PATH_COL_* (segment k's burn and time in row k, row P's
+  !> unused); counts (NCNT, int64) by fp_flight's CNT_*. control (NCONTROL, int64) lets the
+  !> caller follow and stop a long solve from another thread while this one runs without the
+  !> GIL: the core writes the stages done and in all (CTL_STAGE, CTL_STAGES) and stops at the
+  !> next state when the caller sets CTL_CANCEL non-zero, returning FP_ERR_CANCELLED.
+  subroutine plan(engine, ac, opt, alt_nodes, vel_nodes, waypoints, wx_count, weather, updates, dist_nodes, &
+      w, iop, iflag, nodes, path, upd_path, control, counts, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(:)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    real(dp), intent(in) :: waypoints(:, :), weather(:, :), updates(:, :)
     integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
-    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
     real(dp), intent(inout) :: dist_nodes(:)
     real(dp), intent(inout) :: w(:, :, :)
-    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
-    integer, intent(inout) :: ipath(:), jpath(:)
-    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
-    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
-    integer(i8), intent(inout) :: control(:)
-    integer(i8), intent(out) :: evals
-    integer, intent(out) :: n2pct, mtow_exceeded
+    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :), nodes(:, :)
+    real(dp), intent(inout) :: path(:, :), upd_path(:, :)
+    integer(i8), intent(inout) :: control(:), counts(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    call plan_checked(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
-      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
-      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, control=control)
-  end subroutine plan
-
-  !> `plan` in the physical mode (option mode = 3, issue 17), with each waypoint's altitude
-  !> band for the leg that leaves it, wp_min_alt .. wp_max_alt (pressure altitude ft), and
-  !> the hemispheric rule's remainder of a level cruise altitude modulo 2,000 ft,
-  !> wp_level_offset (negative: no rule). Weather rows are pressure altitude ft, direction deg
-  !> true from, speed kt, temperature deg C; headings are true courses. FIDELITY F-45..F-47.
-  subroutine plan_physical(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
-      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
-      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset)
-    integer, intent(in) :: engine
-    real(dp), intent(in) :: ac(:), opt(:)
-    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
-    integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
-    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
-    real(dp), intent(inout) :: dist_nodes(:)
-    real(dp), intent(inout) :: w(:, :, :)
-    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
-    integer, intent(inout) :: ipath(:), jpath(:)
-    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
-    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
-    integer(i8), intent(out) :: evals
-    integer, intent(out) :: n2pct, mtow_exceeded
-    integer, intent(out) :: status
-    character(len=MSG_LEN), intent(out) :: message
-    real(dp), intent(in) :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
-    call plan_checked(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
-      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
-      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset)
-  end subroutine plan_physical
-
-  !> plan's and plan_physical's sizes checked, then fp_planner's plan_section_4.
-  subroutine plan_checked(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, ipath, jpath, &
-      path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, upd_hp, upd_burn, &
-      upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset, control)
-    integer, intent(in) :: engine
-    real(dp), intent(in) :: ac(:), opt(:)
-    real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
-    integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
-    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
-    real(dp), intent(inout) :: dist_nodes(:)
-    real(dp), intent(inout) :: w(:, :, :)
-    integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
-    integer, intent(inout) :: ipath(:), jpath(:)
-    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
-    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
-    integer(i8), intent(out) :: evals
-    integer, intent(out) :: n2pct, mtow_exceeded
-    integer, intent(out) :: status
-    character(len=MSG_LEN), intent(out) :: message
-    real(dp), intent(in), optional :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
-    integer(i8), intent(inout), optional :: control(:)
     integer :: m, n, p
 
-    evals = 0
-    n2pct = 0
-    mtow_exceeded = 0
     status = FP_OK
     message = ''
     m = size(alt_nodes)
     n = size(vel_nodes)
     p = size(dist_nodes)
+    if (size(counts) /= NCNT) then
+      call set_error(status, message, FP_ERR_SIZE, 'counts: wrong array size'); return
+    end if
+    counts = 0
     if (size(ac) /= NAC) then
       call set_error(status, message, FP_ERR_SIZE, 'aircraft constants: wrong array size'); return
     end if
     if (size(opt) /= NOPT) then
       call set_error(status, message, FP_ERR_SIZE, 'options: wrong array size'); return
     end if
+    call flight_tables(waypoints, wx_count, weather, status, message)
+    if (status /= FP_OK) return
     if (any(shape(w) /= [m, n, p]) .or. any(shape(iop) /= [m, n, p]) .or. any(shape(iflag) /= [m, n, p])) then
       call set_error(status, message, FP_ERR_SIZE, 'W, IOP, IFLAG: must be M x N x P'); return
     end if
-    if (any([size(ipath), size(jpath), size(path_h), size(path_v), size(path_hp), size(path_weight), &
-             size(upd_h), size(upd_v), size(upd_w), size(upd_path_h), size(upd_path_v), size(upd_hp), &
-             size(upd_weight)] /= p) .or. p < 2) then
-      call set_error(status, message, FP_ERR_SIZE, 'path arrays: must have P elements'); return
+    if (p < 2 .or. any(shape(updates) /= [p, NUPD]) .or. any(shape(nodes) /= [2, p]) &
+        .or. any(shape(path) /= [p, NPATH]) .or. any(shape(upd_path) /= [p, NPATH])) then
+      call set_error(status, message, FP_ERR_SIZE, 'updates, nodes, path tables: must have P rows (nodes: 2 x P)')
+      return
     end if
-    if (any([size(seg_burn), size(seg_time), size(upd_burn), size(upd_time)] /= p - 1)) then
-      call set_error(status, message, FP_ERR_SIZE, 'segment arrays: must have P - 1 elements'); return
+    if (size(control) /= NCONTROL) then
+      call set_error(status, message, FP_ERR_SIZE, 'control: wrong array size'); return
     end if
-    if (present(control)) then
-      if (size(control) /= NCONTROL) then
-        call set_error(status, message, FP_ERR_SIZE, 'control: wrong array size'); return
-      end if
+    call plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, waypoints, wx_count, weather, updates, &
+      dist_nodes, w, iop, iflag, nodes, path, upd_path, counts, status, message, control=control)
+  end subroutine plan
+
+  !> The flight tables' shapes: waypoints (nwp, NWP), wx_count (nwp), weather (sum, NWX).
+  pure subroutine flight_tables(waypoints, wx_count, weather, status, message)
+    real(dp), intent(in) :: waypoints(:, :), weather(:, :)
+    integer, intent(in) :: wx_count(:)
+    integer, intent(out) :: status
+    character(len=MSG_LEN), intent(out) :: message
+    status = FP_OK
+    message = ''
+    if (size(waypoints, 2) /= NWP .or. size(wx_count) /= size(waypoints, 1)) then
+      call set_error(status, message, FP_ERR_SIZE, 'waypoints: table of the wrong shape (nwp x NWP, wx_count nwp)')
+    else if (size(weather, 2) /= NWX) then
+      call set_error(status, message, FP_ERR_SIZE, 'weather: table of the wrong shape (levels x NWX)')
     end if
-    call plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
-      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
-      ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
-      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset, control=control)
-  end subroutine plan_checked
+  end subroutine flight_tables
+
+  !> The number of tables whose columns are named (table_column_count / table_column_name):
+  !> 1 waypoints, 2 weather, 3 updates, 4 counts (fp_flight's TABLE_*), 5 path (fp_path).
+  integer function table_count()
+    table_count = TABLE_PATH
+  end function table_count
+
+  !> The name of table `table` (1..table_count()), blank outside.
+  subroutine table_name(table, name)
+    integer, intent(in) :: table
+    character(len=32), intent(out) :: name
+    character(len=32), parameter :: names(TABLE_PATH) = [character(len=32) :: 'waypoints', 'weather', &
+      'updates', 'counts', 'path']
+    name = ''
+    if (table >= 1 .and. table <= TABLE_PATH) name = names(table)
+  end subroutine table_name
+
+  !> The number of columns of table `table`, 0 outside.
+  integer function table_column_count(table)
+    integer, intent(in) :: table
+    if (table == TABLE_PATH) then
+      table_column_count = NPATH
+    else
+      table_column_count = flight_column_count(table)
+    end if
+  end function table_column_count
+
+  !> The name of column idx of table `table`, blank outside.
+  subroutine table_column_name(table, idx, name)
+    integer, intent(in) :: table, idx
+    character(len=32), intent(out) :: name
+    if (table == TABLE_PATH) then
+      name = path_column_name(idx)
+    else
+      name = flight_column_name(table, idx)
+    end if
+  end subroutine table_column_name
 
   !> Section 7 (Figure 7-2, 7.3): the restricted-move planner (fp_planner's plan_section_7).
-  !> The flight's options are those of `plan` and are checked by the same build_problem (the
+  !> The flight's options and tables are those of `plan` (its waypoints' limit columns are not
+  !> read) and are checked by the same build_problem (the
   !> Section 4 matrix it builds is not used; altitude and velocity nodes are spread). ridge
   !> holds the aircraft's constants for its reference trip (fp_ridge layout); they are scaled
   !> to this trip (its last waypoint) and to the plane, nk x np, the shape of node_h. The option
   !> constrained = 1 applies Section 4.3's constraints (maximum fuel flow, smoothness, climb
   !> gradient). Out: node_h, node_v (nk,np), the density altitude and TAS of every node;
   !> id_dist(q), the distance of each diagonal, q = nk + np - 1; w (nk,np), the weights; move
-  !> (nk,np), 1 for the I_k move, 2 for the I_p move; kpath, ppath (q), the optimum path;
-  !> path_h, path_v, path_hp (q), its density altitude, TAS and pressure altitude; seg_burn,
-  !> seg_time (q-1), its burns forward from W(1,1) (E.1.3 item 11); path_weight (q); moves, the
-  !> plane's move count; evals, the fuel-burn calculations made; ridge_trip, the constants used.
-  subroutine restricted_move_plan(engine, ac, ridge, opt, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
-      path_hp, seg_burn, seg_time, path_weight, ridge_trip, moves, evals, mtow_exceeded, status, message)
+  !> (nk,np), 1 for the I_k move, 2 for the I_p move; nodes (2,q), the optimum path's I_k
+  !> and I_p; path (q, NPATH), its table as plan's (burns forward from W(1,1), E.1.3 item 11);
+  !> moves, the plane's move count; counts (NCNT), the fuel-burn calculations made and
+  !> mtow_exceeded (no 2% rule: 0); ridge_trip, the constants used.
+  subroutine restricted_move_plan(engine, ac, ridge, opt, waypoints, wx_count, weather, node_h, node_v, &
+      id_dist, w, move, nodes, path, ridge_trip, moves, counts, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), ridge(:), opt(:)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    real(dp), intent(in) :: waypoints(:, :), weather(:, :)
     integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
     real(dp), intent(inout) :: node_h(:, :), node_v(:, :), id_dist(:), w(:, :)
-    integer, intent(inout) :: move(:, :), kpath(:), ppath(:)
-    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    integer, intent(inout) :: move(:, :), nodes(:, :)
+    real(dp), intent(inout) :: path(:, :)
     real(dp), intent(inout) :: ridge_trip(:)
-    integer, intent(out) :: moves, mtow_exceeded
-    integer(i8), intent(out) :: evals
+    integer, intent(out) :: moves
+    integer(i8), intent(inout) :: counts(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
     integer :: nk, np, q
 
     moves = 0
-    evals = 0
-    mtow_exceeded = 0
     status = FP_OK
     message = ''
+    if (size(counts) /= NCNT) then
+      call set_error(status, message, FP_ERR_SIZE, 'counts: wrong array size'); return
+    end if
+    counts = 0
     nk = size(node_h, 1)
     np = size(node_h, 2)
     q = nk + np - 1
@@ -401,16 +388,16 @@ contains
     if (any(shape(node_v) /= [nk, np]) .or. any(shape(w) /= [nk, np]) .or. any(shape(move) /= [nk, np])) then
       call set_error(status, message, FP_ERR_SIZE, 'plane arrays: must all be nk x np'); return
     end if
-    if (any([size(id_dist), size(kpath), size(ppath), size(path_h), size(path_v), size(path_hp), &
-             size(path_weight)] /= q)) then
-      call set_error(status, message, FP_ERR_SIZE, 'path arrays: must have nk + np - 1 elements'); return
+    call flight_tables(waypoints, wx_count, weather, status, message)
+    if (status /= FP_OK) return
+    if (size(id_dist) /= q .or. any(shape(nodes) /= [2, q]) .or. any(shape(path) /= [q, NPATH])) then
+      call set_error(status, message, FP_ERR_SIZE, 'path tables: must have nk + np - 1 rows (nodes: 2 rows)'); return
     end if
-    if (any([size(seg_burn), size(seg_time)] /= q - 1) .or. size(ridge_trip) /= NRIDGE) then
-      call set_error(status, message, FP_ERR_SIZE, 'segment arrays: must have nk + np - 2 elements'); return
+    if (size(ridge_trip) /= NRIDGE) then
+      call set_error(status, message, FP_ERR_SIZE, 'ridge_trip: wrong array size'); return
     end if
-    call plan_section_7(engine, ac, ridge, opt, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, &
-      wx_dir, wx_speed, wx_temp, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
-      path_hp, seg_burn, seg_time, path_weight, ridge_trip, moves, evals, mtow_exceeded, status, message)
+    call plan_section_7(engine, ac, ridge, opt, waypoints, wx_count, weather, node_h, node_v, id_dist, w, &
+      move, nodes, path, ridge_trip, moves, counts, status, message)
   end subroutine restricted_move_plan
 
   !> E.3.2 as a tool (fp_ridge's fit_ridge): the ridge constants of an aircraft from a
@@ -442,15 +429,13 @@ contains
   !> moves with a positive ground speed in both; mismatched_ok, the moves where only one of
   !> them has one; max_burn_diff (lb), max_burn_rel and max_time_diff (s), the largest
   !> differences of the burn and the time.
-  subroutine move_model_check(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
-      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
-      max_burn_rel, max_time_diff, status, message)
+  subroutine move_model_check(engine, ac, opt, alt_nodes, vel_nodes, waypoints, wx_count, weather, dist_nodes, &
+      compared, mismatched_ok, max_burn_diff, max_burn_rel, max_time_diff, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(:)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    real(dp), intent(in) :: waypoints(:, :), weather(:, :)
     integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
     real(dp), intent(inout) :: dist_nodes(:)
     integer(i8), intent(out) :: compared, mismatched_ok
     real(dp), intent(out) :: max_burn_diff, max_burn_rel, max_time_diff
@@ -466,9 +451,10 @@ contains
     if (size(ac) /= NAC .or. size(opt) /= NOPT) then
       call set_error(status, message, FP_ERR_SIZE, 'aircraft constants, options: wrong array size'); return
     end if
-    call check_move_model(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
-      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
-      max_burn_rel, max_time_diff, status, message)
+    call flight_tables(waypoints, wx_count, weather, status, message)
+    if (status /= FP_OK) return
+    call check_move_model(engine, ac, opt, alt_nodes, vel_nodes, waypoints, wx_count, weather, dist_nodes, &
+      compared, mismatched_ok, max_burn_diff, max_burn_rel, max_time_diff, status, message)
   end subroutine move_model_check
 
   ! ---------------------------------------------------------------------------------------
@@ -952,8 +938,8 @@ contains
   !> The physical mode's weather (issue 17) at route distances d (nmi) and pressure
   !> altitudes hp (ft) on true courses course (deg): temperature (deg C), density
   !> (slug/ft^3), headwind and crosswind (kt; crosswind from the right positive), from the
-  !> waypoints' forecast levels (packed as plan's weather rows: pressure altitude ft,
-  !> direction deg true from, speed kt, temperature deg C). FIDELITY F-46.
+  !> waypoints' forecast levels (the columns of plan's weather table, one array each:
+  !> pressure altitude ft, direction deg true from, speed kt, temperature deg C). FIDELITY F-46.
   subroutine physical_route_weather(wp_dist, wx_count, wx_alt, wx_dir, wx_speed, wx_temp, d, hp, course, &
       temp_c, rho, headwind, crosswind, status, message)
     real(dp), intent(in) :: wp_dist(:), wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)

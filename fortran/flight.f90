@@ -1,7 +1,7 @@
 !> Sections 3.2, 3.3 and 4.2: a flight's inputs checked and turned into the problem the
 !> dynamic program solves (nodes, weather at every node, courses).
 module fp_flight
-  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_finite, ieee_is_nan
   use fp_kinds, only: dp, ABSOLUTE_ZERO_F
   use fp_status, only: MSG_LEN, FP_OK, FP_ERR_SIZE, FP_ERR_VALUE, FP_ERR_ORDER, FP_ERR_COUNT, &
     FP_ERR_WEATHER, set_error, real_text
@@ -39,7 +39,34 @@ module fp_flight
   integer, parameter, public :: OPT_COST_INDEX = 14         !< issue 10: lb of fuel per hour, >= 0
   integer, parameter, public :: NOPT = 14
 
-  public :: build_problem, option_name, flag_option
+  !> A flight's tables cross the facade as named-column arrays, as the options do (issue 16):
+  !> a later per-waypoint, per-level or per-node input is a new column here, appended before
+  !> the count, with its name in table_column_name; no signature changes. Rows are the
+  !> waypoints, the weather levels (each waypoint's wx_count(k) rows in order) and the
+  !> distance nodes.
+  integer, parameter, public :: TABLE_WAYPOINTS = 1, TABLE_WEATHER = 2, TABLE_UPDATES = 3, TABLE_COUNTS = 4
+  !> Waypoints (nwp x NWP): distance nmi, heading deg, variation deg, and for the physical
+  !> mode the band of the leg that leaves it (pressure altitude ft; -1e300 / 1e300: none) and
+  !> the hemispheric rule's remainder of a cruise altitude modulo 2,000 ft (negative: none).
+  integer, parameter, public :: WPT_DISTANCE = 1, WPT_HEADING = 2, WPT_VARIATION = 3, WPT_MIN_ALTITUDE = 4, &
+    WPT_MAX_ALTITUDE = 5, WPT_LEVEL_OFFSET = 6
+  integer, parameter, public :: NWP = 6
+  !> Weather levels (sum(wx_count) x NWX): altitude ft, wind from deg, wind speed kt,
+  !> temperature (deg F; deg C and pressure altitude in the physical mode).
+  integer, parameter, public :: WX_ALTITUDE = 1, WX_WIND_DIRECTION = 2, WX_WIND_SPEED = 3, WX_TEMPERATURE = 4
+  integer, parameter, public :: NWX = 4
+  !> Section 5's updates (P x NUPD): density altitude ft, TAS kt, weight lb at a node, NaN
+  !> where none is given (row 1's weight: a new departure weight).
+  integer, parameter, public :: UPDATE_ALTITUDE = 1, UPDATE_VELOCITY = 2, UPDATE_WEIGHT = 3
+  integer, parameter, public :: NUPD = 3
+  !> A plan's counts (int64, NCNT): burn evaluations, states kept by the 2% rule, 1 when
+  !> W(1,1,1) is above MTOW (E.1.3 item 9).
+  integer, parameter, public :: CNT_EVALUATIONS = 1, CNT_TWO_PERCENT = 2, CNT_MTOW_EXCEEDED = 3
+  integer, parameter, public :: NCNT = 3
+  !> The hemispheric rule's step of cruise altitudes (ft): level_offset is a remainder modulo it.
+  real(dp), parameter :: LEVEL_RULE_STEP = 2000.0_dp
+
+  public :: build_problem, option_name, flag_option, table_column_count, table_column_name
 
 contains
 
@@ -54,6 +81,48 @@ contains
     name = ''
     if (idx >= 1 .and. idx <= NOPT) name = names(idx)
   end function option_name
+
+  !> The number of columns of flight table `table` (TABLE_*), 0 for another.
+  pure integer function table_column_count(table)
+    integer, intent(in) :: table
+    select case (table)
+    case (TABLE_WAYPOINTS)
+      table_column_count = NWP
+    case (TABLE_WEATHER)
+      table_column_count = NWX
+    case (TABLE_UPDATES)
+      table_column_count = NUPD
+    case (TABLE_COUNTS)
+      table_column_count = NCNT
+    case default
+      table_column_count = 0
+    end select
+  end function table_column_count
+
+  !> The name of column idx of flight table `table`, as Python names the field; blank outside.
+  pure function table_column_name(table, idx) result(name)
+    integer, intent(in) :: table, idx
+    character(len=32) :: name
+    character(len=32), parameter :: wp(NWP) = [character(len=32) :: 'distance', 'heading', 'variation', &
+      'min_altitude', 'max_altitude', 'level_offset']
+    character(len=32), parameter :: wx(NWX) = [character(len=32) :: 'altitude', 'wind_direction', &
+      'wind_speed', 'temperature']
+    character(len=32), parameter :: upd(NUPD) = [character(len=32) :: 'altitude', 'velocity', 'weight']
+    character(len=32), parameter :: cnt(NCNT) = [character(len=32) :: 'evaluations', 'two_percent_kept', &
+      'mtow_exceeded']
+    name = ''
+    if (idx < 1 .or. idx > table_column_count(table)) return
+    select case (table)
+    case (TABLE_WAYPOINTS)
+      name = wp(idx)
+    case (TABLE_WEATHER)
+      name = wx(idx)
+    case (TABLE_UPDATES)
+      name = upd(idx)
+    case (TABLE_COUNTS)
+      name = cnt(idx)
+    end select
+  end function table_column_name
 
   !> An integer-valued option (mode, the 0/1 flags): its value, or -1 when not integral.
   pure integer function flag_option(opt, idx)
@@ -170,6 +239,14 @@ contains
       call finite_at('waypoints', k, 'heading', wp_heading(k)); if (status /= FP_OK) return
       call finite_at('waypoints', k, 'variation', wp_variation(k)); if (status /= FP_OK) return
     end do
+    if (present(wp_min_alt) .and. present(wp_max_alt) .and. present(wp_level_offset)) then
+      if (size(wp_min_alt) /= nwp .or. size(wp_max_alt) /= nwp .or. size(wp_level_offset) /= nwp) then
+        call set_error(status, message, FP_ERR_SIZE, 'waypoints: limit arrays of different sizes'); return
+      end if
+      do k = 1, nwp
+        call limits_ok(k); if (status /= FP_OK) return
+      end do
+    end if
     do k = 1, nwx
       call finite_at('weather', k, 'altitude', wx_alt(k)); if (status /= FP_OK) return
       call finite_at('weather', k, 'wind_direction', wx_dir(k)); if (status /= FP_OK) return
@@ -297,9 +374,6 @@ contains
       pb%seg_hi = huge(1.0_dp)
       pb%seg_offset = -1.0_dp
       if (present(wp_min_alt) .and. present(wp_max_alt) .and. present(wp_level_offset)) then
-        if (size(wp_min_alt) /= nwp .or. size(wp_max_alt) /= nwp .or. size(wp_level_offset) /= nwp) then
-          call set_error(status, message, FP_ERR_SIZE, 'waypoints: limit arrays of different sizes'); return
-        end if
         ! The stage ending at node k flies the leg of the waypoint at or before node k-1.
         do k = 2, p
           pb%seg_lo(k) = wp_min_alt(wp_before(k - 1))
@@ -326,6 +400,25 @@ contains
         ' is not above the one before it (', real_text(x(i - 1)), '): must be strictly increasing'
       status = FP_ERR_ORDER
     end subroutine not_increasing
+
+    !> Waypoint k's leg band and hemispheric remainder: min_altitude <= max_altitude (either
+    !> may be -/+1e300, no limit), level_offset below LEVEL_RULE_STEP (negative: no rule).
+    subroutine limits_ok(k)
+      integer, intent(in) :: k
+      integer :: ios
+      if (ieee_is_nan(wp_min_alt(k))) then
+        write (message, '(a,i0,a)', iostat=ios) 'waypoints[', k - 1, '].min_altitude: not a number'
+      else if (.not. (wp_max_alt(k) >= wp_min_alt(k))) then
+        write (message, '(a,i0,a)', iostat=ios) 'waypoints[', k - 1, &
+          '].max_altitude: below min_altitude or not a number'
+      else if (.not. (wp_level_offset(k) < LEVEL_RULE_STEP)) then
+        write (message, '(a,i0,a,i0,a)', iostat=ios) 'waypoints[', k - 1, '].level_offset: must be below ', &
+          nint(LEVEL_RULE_STEP), ' ft (negative: no rule)'
+      else
+        return
+      end if
+      status = FP_ERR_VALUE
+    end subroutine limits_ok
 
     subroutine finite(field, x)
       character(len=*), intent(in) :: field

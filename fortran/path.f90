@@ -13,9 +13,28 @@ module fp_path
   !> wset(k) below this: no weight set at node k (Section 5 step 6).
   real(dp), parameter, public :: NO_WEIGHT = -1.0_dp
 
-  public :: step_4_optimum_path, step_5_pressure_altitudes, path_burn, section_5_update
+  !> A planned path crosses the facade as one table (P x NPATH): at node k its altitude
+  !> (density altitude ft; pressure altitude in the physical mode), TAS kt, pressure altitude
+  !> ft and weight lb, and the burn (lb) and time (s) of segment k, node k to k+1, so that the
+  !> last row's burn and time are unused (0). Its nodes are a (2, P) integer table: row 1 the
+  !> altitude index, row 2 the velocity index (Section 4.3 step 4).
+  integer, parameter, public :: PATH_COL_H = 1, PATH_COL_V = 2, PATH_COL_HP = 3, &
+    PATH_COL_BURN = 4, PATH_COL_TIME = 5, PATH_COL_WEIGHT = 6
+  integer, parameter, public :: NPATH = 6
+
+  public :: step_4_optimum_path, step_5_pressure_altitudes, path_burn, section_5_update, path_column_name
 
 contains
+
+  !> The name of path column idx (1..NPATH), as Python's Plan names the field; blank outside.
+  pure function path_column_name(idx) result(name)
+    integer, intent(in) :: idx
+    character(len=32) :: name
+    character(len=32), parameter :: names(NPATH) = [character(len=32) :: 'density_altitude', 'tas', &
+      'pressure_altitude', 'segment_burn', 'segment_time', 'weight']
+    name = ''
+    if (idx >= 1 .and. idx <= NPATH) name = names(idx)
+  end function path_column_name
 
   !> Step 4: the optimum path from the path flags, (i_k, j_k) for k = 1..P.
   pure subroutine step_4_optimum_path(pb, iop, ipath, jpath)
@@ -110,9 +129,12 @@ contains
       if (.not. ieee_is_nan(upd_w(k))) wset(k) = upd_w(k)
     end do
     do k = 1, p
-      if (.not. (ieee_is_finite(h(k)) .and. ieee_is_finite(v(k)) .and. v(k) > 0.0_dp)) then
-        write (message, '(a,i0,a)', iostat=ios) 'updates: node ', k, &
-          ': altitude and velocity must be finite, velocity positive'
+      if (.not. ieee_is_finite(h(k))) then
+        write (message, '(a,i0,a)', iostat=ios) 'updates: node ', k, ': altitude must be finite'
+        status = FP_ERR_VALUE; return
+      end if
+      if (.not. (ieee_is_finite(v(k)) .and. v(k) > 0.0_dp)) then
+        write (message, '(a,i0,a)', iostat=ios) 'updates: node ', k, ': velocity must be finite and positive'
         status = FP_ERR_VALUE; return
       end if
       if (.not. ieee_is_nan(upd_w(k)) .and. .not. (upd_w(k) > 0.0_dp .and. ieee_is_finite(upd_w(k)))) then

@@ -10,10 +10,14 @@ module fp_planner
   use fp_problem, only: problem, i8, NCUT, move_burn
   use fp_dynamic_program, only: run_dynamic_program, step_2_stage, infeasibility_message, CTL_CANCEL, &
     CTL_STAGE, CTL_STAGES
-  use fp_path, only: NO_WEIGHT, step_4_optimum_path, step_5_pressure_altitudes, path_burn, section_5_update
+  use fp_path, only: NO_WEIGHT, PATH_COL_H, PATH_COL_V, PATH_COL_HP, PATH_COL_BURN, PATH_COL_TIME, PATH_COL_WEIGHT, &
+    step_4_optimum_path, step_5_pressure_altitudes, path_burn, section_5_update
   use fp_flight, only: NOPT, OPT_DIAGNOSE, OPT_CONSTRAINED, OPT_CLIMB_GRADIENT, OPT_MODE, OPT_CEILING, &
     OPT_DEP_ALT, OPT_DEP_VEL, OPT_ARR_ALT, OPT_ARR_VEL, OPT_LANDING_WEIGHT, OPT_ALT_GIVEN, &
-    OPT_VEL_GIVEN, OPT_TWO_PERCENT, OPT_COST_INDEX, build_problem, flag_option
+    OPT_VEL_GIVEN, OPT_TWO_PERCENT, OPT_COST_INDEX, build_problem, flag_option, WPT_DISTANCE, WPT_HEADING, &
+    WPT_VARIATION, WPT_MIN_ALTITUDE, WPT_MAX_ALTITUDE, WPT_LEVEL_OFFSET, WX_ALTITUDE, WX_WIND_DIRECTION, &
+    WX_WIND_SPEED, WX_TEMPERATURE, UPDATE_ALTITUDE, UPDATE_VELOCITY, UPDATE_WEIGHT, CNT_EVALUATIONS, CNT_TWO_PERCENT, &
+    CNT_MTOW_EXCEEDED
   use fp_ridge, only: check_ridge, trip_constants
   use fp_route_weather, only: weather_problem
   use fp_restricted_move, only: check_plane, plane_move_count, diagonal_distances, plane_nodes, &
@@ -30,45 +34,67 @@ contains
   !> W(1,1,1) (E.1.3 item 11), and Section 5's updated path (item 12). An infeasible flight is
   !> FP_ERR_INFEASIBLE; with the option `diagnose` = 1 the dynamic program is run a second
   !> time counting the cuts by reason, for the message.
-  subroutine plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
-      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, upd_h, upd_v, upd_w, dist_nodes, w, iop, iflag, &
-      ipath, jpath, path_h, path_v, path_hp, seg_burn, seg_time, path_weight, upd_path_h, upd_path_v, &
-      upd_hp, upd_burn, upd_time, upd_weight, evals, n2pct, mtow_exceeded, status, message, &
-      wp_min_alt, wp_max_alt, wp_level_offset, control)
+  subroutine plan_section_4(engine, ac, opt, alt_nodes, vel_nodes, waypoints, wx_count, weather, updates, &
+      dist_nodes, w, iop, iflag, nodes, path, upd_path, counts, status, message, control)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(NOPT)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    !> The flight's tables (fp_flight's WPT_*, WX_*, UPDATE_*), sizes checked by the facade.
+    real(dp), intent(in) :: waypoints(:, :), weather(:, :), updates(:, :)
     integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
-    real(dp), intent(in) :: upd_h(:), upd_v(:), upd_w(:)
     real(dp), intent(inout) :: dist_nodes(:)
     real(dp), intent(inout) :: w(:, :, :)
     integer, intent(inout) :: iop(:, :, :), iflag(:, :, :)
-    integer, intent(inout) :: ipath(:), jpath(:)
-    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
-    real(dp), intent(inout) :: upd_path_h(:), upd_path_v(:), upd_hp(:), upd_burn(:), upd_time(:), upd_weight(:)
-    integer(i8), intent(out) :: evals
-    integer, intent(out) :: n2pct, mtow_exceeded
+    !> The optimum path: its nodes (2, P) and its table (P, NPATH, fp_path's PATH_COL_*); the
+    !> updated path of Section 5 in upd_path (the same columns, on the same nodes' row 1 and 2
+    !> of its own: Section 5 may leave the nodes).
+    integer, intent(inout) :: nodes(:, :)
+    real(dp), intent(inout) :: path(:, :), upd_path(:, :)
+    !> fp_flight's CNT_*: evaluations, the 2% rule's states, mtow_exceeded.
+    integer(i8), intent(inout) :: counts(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
-    !> The physical mode's leg bands and hemispheric rule (fp_flight's build_problem).
-    real(dp), intent(in), optional :: wp_min_alt(:), wp_max_alt(:), wp_level_offset(:)
     !> A long solve's control array (fp_dynamic_program's CTL_*), to follow and stop it.
     integer(i8), intent(inout), optional :: control(:)
     type(problem) :: pb
-    integer :: k, p
+    integer :: k, p, n2pct, mtow_exceeded
+    integer(i8) :: evals
     real(dp) :: wset(size(dist_nodes))
     integer, allocatable :: cuts(:, :)
 
+    counts = 0
+    p = size(dist_nodes)
+    path(p, PATH_COL_BURN) = 0.0_dp
+    path(p, PATH_COL_TIME) = 0.0_dp
+    upd_path(p, PATH_COL_BURN) = 0.0_dp
+    upd_path(p, PATH_COL_TIME) = 0.0_dp
+    call section_4(status, message)
+    counts(CNT_EVALUATIONS) = evals
+    counts(CNT_TWO_PERCENT) = n2pct
+    counts(CNT_MTOW_EXCEEDED) = mtow_exceeded
+
+  contains
+
+    subroutine section_4(status, message)
+      integer, intent(out) :: status
+      character(len=MSG_LEN), intent(out) :: message
+    associate (ipath => nodes(1, :), jpath => nodes(2, :), &
+               path_h => path(:, PATH_COL_H), path_v => path(:, PATH_COL_V), path_hp => path(:, PATH_COL_HP), &
+               seg_burn => path(1:p - 1, PATH_COL_BURN), seg_time => path(1:p - 1, PATH_COL_TIME), &
+               path_weight => path(:, PATH_COL_WEIGHT), &
+               upd_path_h => upd_path(:, PATH_COL_H), upd_path_v => upd_path(:, PATH_COL_V), upd_hp => upd_path(:, PATH_COL_HP), &
+               upd_burn => upd_path(1:p - 1, PATH_COL_BURN), upd_time => upd_path(1:p - 1, PATH_COL_TIME), &
+               upd_weight => upd_path(:, PATH_COL_WEIGHT), &
+               upd_h => updates(:, UPDATE_ALTITUDE), upd_v => updates(:, UPDATE_VELOCITY), upd_w => updates(:, UPDATE_WEIGHT))
     evals = 0
     n2pct = 0
     mtow_exceeded = 0
-    p = size(dist_nodes)
     call check_constants(engine, ac, status, message)
     if (status /= FP_OK) return
-    call build_problem(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message, wp_min_alt, wp_max_alt, wp_level_offset)
+    call build_problem(engine, ac, opt, alt_nodes, vel_nodes, waypoints(:, WPT_DISTANCE), waypoints(:, WPT_HEADING), &
+      waypoints(:, WPT_VARIATION), wx_count, weather(:, WX_ALTITUDE), weather(:, WX_WIND_DIRECTION), &
+      weather(:, WX_WIND_SPEED), weather(:, WX_TEMPERATURE), dist_nodes, pb, status, message, &
+      waypoints(:, WPT_MIN_ALTITUDE), waypoints(:, WPT_MAX_ALTITUDE), waypoints(:, WPT_LEVEL_OFFSET))
     if (status /= FP_OK) return
 
     allocate (cuts(NCUT, p))
@@ -104,31 +130,53 @@ contains
     if (w(1, 1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
     call section_5_update(pb, path_h, path_v, w(1, 1, 1), upd_h, upd_v, upd_w, upd_path_h, upd_path_v, &
       upd_hp, upd_burn, upd_time, upd_weight, status, message)
+    end associate
+    end subroutine section_4
   end subroutine plan_section_4
 
   !> Section 7 (see the facade's restricted_move_plan).
-  subroutine plan_section_7(engine, ac, ridge, opt, wp_dist, wp_heading, wp_variation, wx_count, wx_alt, &
-      wx_dir, wx_speed, wx_temp, node_h, node_v, id_dist, w, move, kpath, ppath, path_h, path_v, &
-      path_hp, seg_burn, seg_time, path_weight, ridge_trip, moves, evals, mtow_exceeded, status, message)
+  subroutine plan_section_7(engine, ac, ridge, opt, waypoints, wx_count, weather, node_h, node_v, id_dist, w, &
+      move, nodes, path, ridge_trip, moves, counts, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), ridge(:), opt(NOPT)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    real(dp), intent(in) :: waypoints(:, :), weather(:, :)
     integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
     real(dp), intent(inout) :: node_h(:, :), node_v(:, :), id_dist(:), w(:, :)
-    integer, intent(inout) :: move(:, :), kpath(:), ppath(:)
-    real(dp), intent(inout) :: path_h(:), path_v(:), path_hp(:), seg_burn(:), seg_time(:), path_weight(:)
+    integer, intent(inout) :: move(:, :), nodes(:, :)
+    real(dp), intent(inout) :: path(:, :)
     real(dp), intent(inout) :: ridge_trip(:)
-    integer, intent(out) :: moves, mtow_exceeded
-    integer(i8), intent(out) :: evals
+    integer, intent(out) :: moves
+    integer(i8), intent(inout) :: counts(:)
     integer, intent(out) :: status
     character(len=MSG_LEN), intent(out) :: message
+    integer :: mtow_exceeded
+    integer(i8) :: evals
+
+    counts = 0
+    path(size(path, 1), PATH_COL_BURN) = 0.0_dp
+    path(size(path, 1), PATH_COL_TIME) = 0.0_dp
+    call section_7(status, message)
+    counts(CNT_EVALUATIONS) = evals
+    counts(CNT_MTOW_EXCEEDED) = mtow_exceeded
+
+  contains
+
+    subroutine section_7(status, message)
+      integer, intent(out) :: status
+      character(len=MSG_LEN), intent(out) :: message
     type(problem) :: pb4, pb
     integer :: nk, np, q, k
     real(dp) :: alt2(2), vel2(2), trip, wset(size(id_dist)), opt4(NOPT)
     real(dp), allocatable :: d4(:)
     logical :: constrained
 
+    associate (wp_dist => waypoints(:, WPT_DISTANCE), wp_heading => waypoints(:, WPT_HEADING), &
+               wp_variation => waypoints(:, WPT_VARIATION), wx_alt => weather(:, WX_ALTITUDE), &
+               wx_dir => weather(:, WX_WIND_DIRECTION), wx_speed => weather(:, WX_WIND_SPEED), &
+               wx_temp => weather(:, WX_TEMPERATURE), kpath => nodes(1, :), ppath => nodes(2, :), &
+               path_h => path(:, PATH_COL_H), path_v => path(:, PATH_COL_V), path_hp => path(:, PATH_COL_HP), &
+               seg_burn => path(1:size(path, 1) - 1, PATH_COL_BURN), seg_time => path(1:size(path, 1) - 1, PATH_COL_TIME), &
+               path_weight => path(:, PATH_COL_WEIGHT))
     moves = 0
     evals = 0
     mtow_exceeded = 0
@@ -189,6 +237,8 @@ contains
     call path_burn(pb, path_h, path_v, w(1, 1), wset, seg_burn, path_weight, seg_time, status, message)
     if (status /= FP_OK) return
     if (w(1, 1) > ac(IX_MTOW)) mtow_exceeded = 1
+    end associate
+    end subroutine section_7
   end subroutine plan_section_7
 
   !> The dynamic program's optimised loop (step_2_stage) against the move model (move_burn) on
@@ -196,15 +246,13 @@ contains
   !> compared, the moves with a positive ground speed in both; mismatched_ok, the moves where
   !> one has a ground speed and the other not; max_burn_diff (lb) and max_time_diff (s), the
   !> largest absolute differences; max_burn_rel, the largest relative difference of the burn.
-  subroutine check_move_model(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, &
-      wx_count, wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, compared, mismatched_ok, max_burn_diff, &
-      max_burn_rel, max_time_diff, status, message)
+  subroutine check_move_model(engine, ac, opt, alt_nodes, vel_nodes, waypoints, wx_count, weather, dist_nodes, &
+      compared, mismatched_ok, max_burn_diff, max_burn_rel, max_time_diff, status, message)
     integer, intent(in) :: engine
     real(dp), intent(in) :: ac(:), opt(NOPT)
     real(dp), intent(inout) :: alt_nodes(:), vel_nodes(:)
-    real(dp), intent(in) :: wp_dist(:), wp_heading(:), wp_variation(:)
+    real(dp), intent(in) :: waypoints(:, :), weather(:, :)
     integer, intent(in) :: wx_count(:)
-    real(dp), intent(in) :: wx_alt(:), wx_dir(:), wx_speed(:), wx_temp(:)
     real(dp), intent(inout) :: dist_nodes(:)
     integer(i8), intent(out) :: compared, mismatched_ok
     real(dp), intent(out) :: max_burn_diff, max_burn_rel, max_time_diff
@@ -225,8 +273,10 @@ contains
     max_time_diff = 0.0_dp
     call check_constants(engine, ac, status, message)
     if (status /= FP_OK) return
-    call build_problem(engine, ac, opt, alt_nodes, vel_nodes, wp_dist, wp_heading, wp_variation, wx_count, &
-      wx_alt, wx_dir, wx_speed, wx_temp, dist_nodes, pb, status, message)
+    call build_problem(engine, ac, opt, alt_nodes, vel_nodes, waypoints(:, WPT_DISTANCE), waypoints(:, WPT_HEADING), &
+      waypoints(:, WPT_VARIATION), wx_count, weather(:, WX_ALTITUDE), weather(:, WX_WIND_DIRECTION), &
+      weather(:, WX_WIND_SPEED), weather(:, WX_TEMPERATURE), dist_nodes, pb, status, message, &
+      waypoints(:, WPT_MIN_ALTITUDE), waypoints(:, WPT_MAX_ALTITUDE), waypoints(:, WPT_LEVEL_OFFSET))
     if (status /= FP_OK) return
     m = pb%m
     n = pb%n

@@ -126,18 +126,27 @@ def test_plan_checks_matrix_shapes(sample):
     from fuelplan import _wrapped
     from fuelplan.flight import _options
 
+    from fuelplan.flight import _table, core_tables, counts_table, path_tables
+
     api = _wrapped.Fuelplan_Api
     f64 = np.float64
     m = n = p = 3
     z = lambda *s: np.zeros(s, dtype=f64, order="F")
     zi = lambda *s: np.zeros(s, dtype=np.int32, order="F")
-    wp = [np.array([0.0, 100.0]), np.array([90.0, 90.0]), np.array([0.0, 0.0])]
-    wx = [np.array([10000.0, 10000.0]), np.zeros(2), np.zeros(2), np.array([20.0, 20.0])]
-    nan = np.full(p, np.nan)
-    out = api.plan(2, sample.aircraft.ac, _options(sample), z(m), z(n), *wp,
-                   np.array([1, 1], dtype=np.int32), *wx, nan, nan, nan, z(p), z(m, n, p - 1), zi(m, n, p), zi(m, n, p), zi(p), zi(p),
-                   z(p), z(p), z(p), z(p - 1), z(p - 1), z(p), z(p), z(p), z(p), z(p - 1), z(p - 1), z(p),
-                   np.zeros(int(api.control_size()), dtype=np.int64))
+    tables = core_tables({"distance": [0.0, 100.0], "heading": 90.0, "variation": 0.0}, [1, 1],
+                         {"altitude": 10000.0, "wind_direction": 0.0, "wind_speed": 0.0, "temperature": 20.0})
+    updates = _table("updates", p, {"altitude": np.nan, "velocity": np.nan, "weight": np.nan})
+    path, nodes = path_tables(p)
+    upd, _ = path_tables(p)
+    control = np.zeros(int(api.control_size()), dtype=np.int64)
+    out = api.plan(2, sample.aircraft.ac, _options(sample), z(m), z(n), *tables, updates, z(p),
+                   z(m, n, p - 1), zi(m, n, p), zi(m, n, p), nodes, path, upd, control, counts_table())
     status, message = out[-2], out[-1]
     assert status != 0
     assert "M x N x P" in (message.decode() if isinstance(message, bytes) else message)
+    # a table with a column too few is refused by its name, before anything is read
+    short = np.asfortranarray(tables[0][:, :-1])
+    status, message = api.plan(2, sample.aircraft.ac, _options(sample), z(m), z(n), short, *tables[1:], updates,
+                               z(p), z(m, n, p), zi(m, n, p), zi(m, n, p), nodes, path, upd, control, counts_table())
+    assert status != 0
+    assert (message.decode() if isinstance(message, bytes) else message).startswith("waypoints:")

@@ -21,7 +21,7 @@ import pytest
 
 from fuelplan import _wrapped
 from fuelplan.aircraft import load_aircraft
-from fuelplan.flight import _options
+from fuelplan.flight import _options, flight_tables
 from fuelplan.flightfile import load_flight
 
 from conftest import FIXTURES
@@ -40,15 +40,10 @@ def move_model_check(f):
     vel_given = not isinstance(f.velocity_nodes, int)
     alt = np.array(f.altitude_nodes if alt_given else np.zeros(m), dtype=np.float64)
     vel = np.array(f.velocity_nodes if vel_given else np.zeros(n), dtype=np.float64)
-    wps = f.waypoints
-    wx = [w for wp in wps for w in wp.weather]
     out = api.move_model_check(
         f.aircraft.engine_code, f.aircraft.ac,
         _options(f, altitude_given=int(alt_given), velocity_given=int(vel_given)), alt, vel,
-        np.array([w.distance for w in wps]), np.array([w.heading for w in wps]),
-        np.array([w.variation for w in wps]), np.array([len(w.weather) for w in wps], dtype=np.int32),
-        np.array([x.altitude for x in wx]), np.array([x.wind_direction for x in wx]),
-        np.array([x.wind_speed for x in wx]), np.array([x.temperature for x in wx]), np.zeros(p))
+        *flight_tables(f), np.zeros(p))
     compared, mismatched, burn_abs, burn_rel, time_abs, status, message = out
     assert status == 0, message
     return int(compared), int(mismatched), burn_rel, time_abs, (m, n, p)

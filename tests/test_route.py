@@ -516,9 +516,8 @@ def test_inner_loop_gives_the_move_models_burn_in_physical_mode(planned):
     rp = planned
     x = _core_inputs(rp.route, rp.samples, rp.fuel.landing_weight)
     out = API.move_model_check(
-        rp.route.aircraft.engine_code, rp.route.aircraft.ac, x["opt"], x["alt"], x["vel"], x["wp_dist"],
-        x["wp_heading"], x["wp_variation"], x["wx_count"], x["wx_alt"], x["wx_dir"], x["wx_speed"],
-        x["wx_temp"], np.zeros(int(rp.route.distance_nodes)))
+        rp.route.aircraft.engine_code, rp.route.aircraft.ac, x["opt"], x["alt"], x["vel"], x["waypoints"],
+        x["wx_count"], x["weather"], np.zeros(int(rp.route.distance_nodes)))
     compared, mismatched, burn_abs, burn_rel, time_abs, status, message = out
     assert status == 0, message
     assert compared > 1000 and mismatched == 0 and time_abs == 0.0

@@ -81,6 +81,90 @@ def _option_layout() -> tuple[str, ...]:
 OPTION_NAMES: tuple[str, ...] = _option_layout()
 
 
+def _text(name) -> str:
+    return (name.decode() if isinstance(name, bytes) else name).strip()
+
+
+def _table_layout() -> dict[str, tuple[str, ...]]:
+    """The columns of each table the core takes or fills, by table name, asked of the core
+    (fortran/flight.f90's WPT_*, WX_*, UPDATE_*, CNT_*, fortran/path.f90's PATH_COL_*)."""
+    return {_text(_api.table_name(t)): tuple(_text(_api.table_column_name(t, i))
+                                             for i in range(1, int(_api.table_column_count(t)) + 1))
+            for t in range(1, int(_api.table_count()) + 1)}
+
+
+#: The columns of the core's tables: "waypoints", "weather", "updates", "path", "counts".
+TABLE_COLUMNS: dict[str, tuple[str, ...]] = _table_layout()
+
+#: A waypoint's leg band and hemispheric remainder when it has none (the core's "no limit").
+NO_LIMITS = {"min_altitude": -1e300, "max_altitude": 1e300, "level_offset": -1.0}
+
+
+def _table(name: str, rows: int, columns: dict) -> np.ndarray:
+    """The core's table ``name`` (rows x its columns, Fortran order) from ``columns``, a value
+    or a sequence of ``rows`` values by column name. A column the core asks for and nobody
+    gives is a KeyError: a new core input must be given here."""
+    table = np.empty((rows, len(TABLE_COLUMNS[name])), dtype=np.float64, order="F")
+    for k, column in enumerate(TABLE_COLUMNS[name]):
+        table[:, k] = columns[column]
+    return table
+
+
+def core_tables(waypoints: dict, wx_count, weather: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The one marshalling of a flight's waypoints and weather for the core: ``waypoints``
+    and ``weather`` map each column name (:data:`TABLE_COLUMNS`) to its values, one a waypoint
+    or one a weather level (each waypoint's ``wx_count`` levels in order). Returns the
+    waypoint table, the counts (int32) and the weather table, as the core's plan,
+    restricted_move_plan and move_model_check take them."""
+    count = np.asarray(wx_count, dtype=np.int32)
+    return (_table("waypoints", len(count), {**NO_LIMITS, **waypoints}), count,
+            _table("weather", int(count.sum()), weather))
+
+
+def flight_tables(flight: "Flight", **columns) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`core_tables` of a Flight's waypoints; ``columns`` replaces waypoint columns."""
+    wps = flight.waypoints
+    wx = [w for wp in wps for w in wp.weather]
+    f64 = np.float64
+    return core_tables(
+        {"distance": np.array([w.distance for w in wps], dtype=f64),
+         "heading": np.array([w.heading for w in wps], dtype=f64),
+         "variation": np.array([w.variation for w in wps], dtype=f64), **columns},
+        [len(w.weather) for w in wps],
+        {"altitude": np.array([x.altitude for x in wx], dtype=f64),
+         "wind_direction": np.array([x.wind_direction for x in wx], dtype=f64),
+         "wind_speed": np.array([x.wind_speed for x in wx], dtype=f64),
+         "temperature": np.array([x.temperature for x in wx], dtype=f64)})
+
+
+def path_columns(table: np.ndarray, nodes: np.ndarray) -> dict:
+    """A path table the core filled, by column name (:data:`TABLE_COLUMNS` "path"), with
+    ``altitude_index`` and ``velocity_index`` from its (2, P) node table; the segment
+    columns lose the unused last row."""
+    out = {name: table[:, k].copy() for k, name in enumerate(TABLE_COLUMNS["path"])}
+    for name in ("segment_burn", "segment_time"):
+        out[name] = out[name][:-1]
+    out["altitude_index"] = nodes[0].copy()
+    out["velocity_index"] = nodes[1].copy()
+    return out
+
+
+def path_tables(p: int) -> tuple[np.ndarray, np.ndarray]:
+    """An empty path table (p x the path columns) and node table (2 x p) for the core to fill."""
+    return (np.zeros((p, len(TABLE_COLUMNS["path"])), dtype=np.float64, order="F"),
+            np.zeros((2, p), dtype=np.int32, order="F"))
+
+
+def counts_table() -> np.ndarray:
+    """An empty counts array (int64) for the core to fill."""
+    return np.zeros(len(TABLE_COLUMNS["counts"]), dtype=np.int64)
+
+
+def counts_of(counts: np.ndarray) -> dict:
+    """The core's counts by name (:data:`TABLE_COLUMNS` "counts")."""
+    return {name: int(counts[k]) for k, name in enumerate(TABLE_COLUMNS["counts"])}
+
+
 def _options(flight: "Flight", **extra) -> np.ndarray:
     """The flight's scalars as the core's options array; ``extra`` sets the others by name
     (``diagnose``, ``constrained``, ``altitude_given``, ``velocity_given``). A name the core
@@ -410,7 +494,8 @@ def _updates(flight: "Flight", updates, departure_weight) -> tuple:
     return tuple(Update(**row) for row in clean), departure_weight
 
 
-def _update_arrays(p: int, updates: Sequence[Update], departure_weight: float | None):
+def _update_table(p: int, updates: Sequence[Update], departure_weight: float | None) -> np.ndarray:
+    """The core's updates table (p x its columns): NaN where nothing is given."""
     h = np.full(p, np.nan)
     v = np.full(p, np.nan)
     w = np.full(p, np.nan)
@@ -423,15 +508,14 @@ def _update_arrays(p: int, updates: Sequence[Update], departure_weight: float | 
             h[u.node - 1] = u.altitude
         if u.velocity is not None:
             v[u.node - 1] = u.velocity
-    return h, v, w
+    return _table("updates", p, {"altitude": h, "velocity": v, "weight": w})
 
 
 # ---- long solves: progress and Ctrl-C (issue 15) -------------------------------------------
 
-#: The length of the core's control array of a plan (fortran/dynamic_program.f90 CTL_*), None
-#: for a core without one. In Python's 0-based order: cancel (set by the caller), stages done,
+#: The length of the core's control array of a plan (fortran/dynamic_program.f90 CTL_*). In Python's 0-based order: cancel (set by the caller), stages done,
 #: stages in all (P - 1), states done in the stage being solved, states in it.
-CONTROL_SIZE = int(_api.control_size()) if hasattr(_api, "control_size") else None
+CONTROL_SIZE = int(_api.control_size())
 _CANCEL, _STAGE, _STAGES, _STATE, _STATES = range(5)
 #: A solve whose bound on moves evaluated (:func:`evaluation_bound`) exceeds this runs in a
 #: worker thread, so that Ctrl-C stops it and its progress can be shown: about a second at the
@@ -565,47 +649,37 @@ def plan(flight: Flight, updates: Sequence[Update] = (), departure_weight: float
     vel_given = not isinstance(flight.velocity_nodes, int)
     alt = np.array(flight.altitude_nodes if alt_given else np.zeros(m), dtype=f64)
     vel = np.array(flight.velocity_nodes if vel_given else np.zeros(n), dtype=f64)
-    wps = flight.waypoints
-    wx = [w for wp in wps for w in wp.weather]
     dist = np.zeros(p, dtype=f64)
     W = np.zeros((m, n, p), dtype=f64, order="F")
     IOP = np.zeros((m, n, p), dtype=np.int32, order="F")
     IFLAG = np.zeros((m, n, p), dtype=np.int32, order="F")
-    ipath = np.zeros(p, dtype=np.int32)
-    jpath = np.zeros(p, dtype=np.int32)
-    path = [np.zeros(p, dtype=f64) for _ in range(4)]  # h, v, hp, weight
-    seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]  # burn, time
-    upd = [np.zeros(p, dtype=f64) for _ in range(4)]
-    upd_seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]
-    uh, uv, uw = _update_arrays(p, updates, departure_weight)
-    control = None if CONTROL_SIZE is None else np.zeros(CONTROL_SIZE, dtype=np.int64)
-    extra = () if control is None else (control,)
-    evals, n2pct, mtow, status, message = _solve(lambda: _api.plan(
+    path, nodes = path_tables(p)
+    upd, _ = path_tables(p)
+    counts = counts_table()
+    control = np.zeros(CONTROL_SIZE, dtype=np.int64)
+    status, message = _solve(lambda: _api.plan(
         flight.aircraft.engine_code, flight.aircraft.ac,
         _options(flight, altitude_given=int(alt_given), velocity_given=int(vel_given)), alt, vel,
-        np.array([w.distance for w in wps], dtype=f64), np.array([w.heading for w in wps], dtype=f64),
-        np.array([w.variation for w in wps], dtype=f64),
-        np.array([len(w.weather) for w in wps], dtype=np.int32),
-        np.array([x.altitude for x in wx], dtype=f64), np.array([x.wind_direction for x in wx], dtype=f64),
-        np.array([x.wind_speed for x in wx], dtype=f64), np.array([x.temperature for x in wx], dtype=f64),
-        uh, uv, uw,
-        dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
-        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3], *extra),
+        *flight_tables(flight), _update_table(p, updates, departure_weight),
+        dist, W, IOP, IFLAG, nodes, path, upd, control, counts),
         control, progress, evaluation_bound(m, n, p) > LONG_SOLVE, cancel)
     check_status(status, message)
-    _meaningful({"W(1,1,1)": W[:1, 0, 0], "segment_burn": seg[0], "segment_time": seg[1], "weight": path[3]})
+    path, upd, counts = path_columns(path, nodes), path_columns(upd, nodes), counts_of(counts)
+    _meaningful({"W(1,1,1)": W[:1, 0, 0], "segment_burn": path["segment_burn"],
+                 "segment_time": path["segment_time"], "weight": path["weight"]})
     updated = None
     if updates or departure_weight is not None:
-        _meaningful({"updated segment_burn": upd_seg[0], "updated segment_time": upd_seg[1],
-                     "updated weight": upd[3]})
+        _meaningful({"updated segment_burn": upd["segment_burn"], "updated segment_time": upd["segment_time"],
+                     "updated weight": upd["weight"]})
         updated = UpdatedPath(
             updates=tuple(updates),
-            departure_weight=float(upd[3][0]), density_altitude=upd[0], pressure_altitude=upd[2],
-            tas=upd[1], segment_burn=upd_seg[0], segment_time=upd_seg[1], weight=upd[3])
+            departure_weight=float(upd["weight"][0]), density_altitude=upd["density_altitude"],
+            pressure_altitude=upd["pressure_altitude"], tas=upd["tas"], segment_burn=upd["segment_burn"],
+            segment_time=upd["segment_time"], weight=upd["weight"])
     return Plan(
         flight=flight, altitude_nodes=alt, velocity_nodes=vel, distance_nodes=dist,
-        W=W, IOP=IOP, IFLAG=IFLAG, altitude_index=ipath, velocity_index=jpath,
-        density_altitude=path[0], pressure_altitude=path[2], tas=path[1],
-        segment_burn=seg[0], segment_time=seg[1], weight=path[3],
-        burn_evaluations=int(evals), two_percent_kept=int(n2pct), mtow_exceeded=bool(mtow),
-        updated=updated)
+        W=W, IOP=IOP, IFLAG=IFLAG, altitude_index=path["altitude_index"], velocity_index=path["velocity_index"],
+        density_altitude=path["density_altitude"], pressure_altitude=path["pressure_altitude"], tas=path["tas"],
+        segment_burn=path["segment_burn"], segment_time=path["segment_time"], weight=path["weight"],
+        burn_evaluations=counts["evaluations"], two_percent_kept=counts["two_percent_kept"],
+        mtow_exceeded=bool(counts["mtow_exceeded"]), updated=updated)

@@ -15,7 +15,7 @@ import numpy as np
 
 from . import _wrapped
 from .errors import FlightInputError, check_status
-from .flight import Plan, readonly
+from .flight import CONTROL_SIZE, Plan, _table, counts_of, counts_table, path_columns, path_tables, readonly
 from .fuelpolicy import FuelPlan, cruise_burn, fuel_capacity
 from .route import NMI_M, Leg, Route, level_offset, load_route, wmm_model
 
@@ -192,7 +192,7 @@ def _core_inputs(route: Route, samples: WeatherSamples, landing_weight: float) -
     waypoints, the weather samples (F-100: one at each distance node, so the core's Section 4.2
     insertion adds none) with their true courses, forecast rows and leg limits (bands,
     hemispheric remainders)."""
-    from .flight import Flight, Waypoint, Weather, _options
+    from .flight import NO_LIMITS, Flight, Waypoint, Weather, _options, core_tables
 
     f64 = np.float64
     alt = np.array(route.altitude_nodes, dtype=f64)
@@ -220,22 +220,22 @@ def _core_inputs(route: Route, samples: WeatherSamples, landing_weight: float) -
     # arrival has none), else its leg's (the band of the point the leg leaves).
     owner = [int(j) if j >= 0 else int(i) for i, j in zip(samples.leg, samples.point)]
     mc = [legs[int(i)].magnetic_course for i in samples.leg]
+    waypoints, wx_count, weather = core_tables(
+        {"distance": np.asarray(samples.distance, dtype=f64), "heading": np.asarray(samples.heading, dtype=f64),
+         "variation": 0.0,
+         "min_altitude": [route.points[j].min_altitude if route.points[j].min_altitude is not None
+                          else NO_LIMITS["min_altitude"] for j in owner],
+         "max_altitude": [route.points[j].max_altitude if route.points[j].max_altitude is not None
+                          else NO_LIMITS["max_altitude"] for j in owner],
+         "level_offset": [level_offset(c, route.hemispheric) if route.hemispheric else NO_LIMITS["level_offset"]
+                          for c in mc]},
+        [len(levels) for levels in weather],
+        {"altitude": [lv.altitude_ft for lv in wx], "wind_direction": [lv.direction_deg for lv in wx],
+         "wind_speed": [lv.speed_kt for lv in wx], "temperature": [lv.temperature_c for lv in wx]})
     return {
         "flight": shell,
         "opt": _options(shell, altitude_given=1, velocity_given=int(vel_given)),
-        "alt": alt, "vel": vel, "wp_dist": np.asarray(samples.distance, dtype=f64).copy(),
-        "wp_heading": np.asarray(samples.heading, dtype=f64).copy(), "wp_variation": np.zeros(len(samples.distance)),
-        "wx_count": np.array([len(levels) for levels in weather], dtype=np.int32),
-        "wx_alt": np.array([lv.altitude_ft for lv in wx], dtype=f64),
-        "wx_dir": np.array([lv.direction_deg for lv in wx], dtype=f64),
-        "wx_speed": np.array([lv.speed_kt for lv in wx], dtype=f64),
-        "wx_temp": np.array([lv.temperature_c for lv in wx], dtype=f64),
-        "lo": np.array([route.points[j].min_altitude if route.points[j].min_altitude is not None else -1e300
-                        for j in owner], dtype=f64),
-        "hi": np.array([route.points[j].max_altitude if route.points[j].max_altitude is not None else 1e300
-                        for j in owner], dtype=f64),
-        "offset": np.array([level_offset(c, route.hemispheric) if route.hemispheric else -1.0 for c in mc],
-                           dtype=f64),
+        "alt": alt, "vel": vel, "waypoints": waypoints, "wx_count": wx_count, "weather": weather,
     }
 
 
@@ -248,30 +248,25 @@ def _core_plan(route: Route, samples: WeatherSamples, landing_weight: float) -> 
     W = np.zeros((m, n, p), dtype=f64, order="F")
     IOP = np.zeros((m, n, p), dtype=np.int32, order="F")
     IFLAG = np.zeros((m, n, p), dtype=np.int32, order="F")
-    ipath = np.zeros(p, dtype=np.int32)
-    jpath = np.zeros(p, dtype=np.int32)
-    path = [np.zeros(p, dtype=f64) for _ in range(4)]
-    seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]
-    upd = [np.zeros(p, dtype=f64) for _ in range(4)]
-    upd_seg = [np.zeros(p - 1, dtype=f64) for _ in range(2)]
-    nan = np.full(p, np.nan)
-    evals, n2pct, mtow, status, message = _api.plan_physical(
-        route.aircraft.engine_code, route.aircraft.ac, x["opt"], alt, vel,
-        x["wp_dist"], x["wp_heading"], x["wp_variation"], x["wx_count"],
-        x["wx_alt"], x["wx_dir"], x["wx_speed"], x["wx_temp"],
-        nan.copy(), nan.copy(), nan.copy(),
-        dist, W, IOP, IFLAG, ipath, jpath, path[0], path[1], path[2], seg[0], seg[1], path[3],
-        upd[0], upd[1], upd[2], upd_seg[0], upd_seg[1], upd[3], x["lo"], x["hi"], x["offset"])
+    path, nodes = path_tables(p)
+    upd, _ = path_tables(p)
+    counts = counts_table()
+    control = np.zeros(CONTROL_SIZE, dtype=np.int64)
+    status, message = _api.plan(
+        route.aircraft.engine_code, route.aircraft.ac, x["opt"], alt, vel, x["waypoints"], x["wx_count"],
+        x["weather"], _table("updates", p, {"altitude": np.nan, "velocity": np.nan, "weight": np.nan}),
+        dist, W, IOP, IFLAG, nodes, path, upd, control, counts)
     check_status(status, message)
+    path, counts = path_columns(path, nodes), counts_of(counts)
     # In the physical mode the core's path altitudes are pressure altitudes (F-51), and it
     # reports the density only through the burn: density_altitude holds the node altitudes.
     return Plan(
         flight=shell, altitude_nodes=alt, velocity_nodes=vel, distance_nodes=dist,
-        W=W, IOP=IOP, IFLAG=IFLAG, altitude_index=ipath, velocity_index=jpath,
-        density_altitude=path[0], pressure_altitude=path[2], tas=path[1],
-        segment_burn=seg[0], segment_time=seg[1], weight=path[3],
-        burn_evaluations=int(evals), two_percent_kept=int(n2pct), mtow_exceeded=bool(mtow),
-        updated=None)
+        W=W, IOP=IOP, IFLAG=IFLAG, altitude_index=path["altitude_index"], velocity_index=path["velocity_index"],
+        density_altitude=path["density_altitude"], pressure_altitude=path["pressure_altitude"], tas=path["tas"],
+        segment_burn=path["segment_burn"], segment_time=path["segment_time"], weight=path["weight"],
+        burn_evaluations=counts["evaluations"], two_percent_kept=counts["two_percent_kept"],
+        mtow_exceeded=bool(counts["mtow_exceeded"]), updated=None)
 
 
 def _normal_cruise(plan: Plan):

@@ -28,7 +28,8 @@ from . import _wrapped
 from ._data import data_path
 from .aircraft import Aircraft
 from .errors import AircraftError, FlightInputError, InfeasibleFlightError, check_status
-from .flight import Flight, Plan, Update, _meaningful, _options, freeze_arrays, plan, unreachable_as_nan
+from .flight import (Flight, Plan, Update, _meaningful, _options, counts_of, counts_table, flight_tables, freeze_arrays,
+                     path_columns, path_tables, plan, unreachable_as_nan)
 from .validation import DISTANCE_MAX, HANDBOOK_ROW, Integer, Number, read_text, shorten, validate
 
 __all__ = ["RIDGE_NAMES", "HANDBOOK_TABLE", "PLANE", "POINTS", "RidgeFit", "RestrictedPlan", "MethodComparison",
@@ -250,17 +251,6 @@ class RestrictedPlan:
         return float(np.sum(self.segment_time))
 
 
-def _flight_arrays(flight: Flight):
-    f64 = np.float64
-    wps = flight.waypoints
-    wx = [w for wp in wps for w in wp.weather]
-    return (np.array([w.distance for w in wps], dtype=f64), np.array([w.heading for w in wps], dtype=f64),
-            np.array([w.variation for w in wps], dtype=f64),
-            np.array([len(w.weather) for w in wps], dtype=np.int32),
-            np.array([x.altitude for x in wx], dtype=f64), np.array([x.wind_direction for x in wx], dtype=f64),
-            np.array([x.wind_speed for x in wx], dtype=f64), np.array([x.temperature for x in wx], dtype=f64))
-
-
 #: The restricted-move plane's sides, I_k and I_p (fortran/api.f90 restricted_move_plan).
 MAX_PLANE = 99
 #: The fit's I_d points: at most the diagonals of the largest plane, 2 * 99 - 1.
@@ -323,24 +313,24 @@ def plan_restricted_move(flight: Flight, plane: tuple[int, int] = PLANE, constra
     W = np.zeros((nk, np_), dtype=f64, order="F")
     MOVE = np.zeros((nk, np_), dtype=np.int32, order="F")
     dist = np.zeros(q, dtype=f64)
-    kpath = np.zeros(q, dtype=np.int32)
-    ppath = np.zeros(q, dtype=np.int32)
-    path = [np.zeros(q, dtype=f64) for _ in range(4)]  # h, v, hp, weight
-    seg = [np.zeros(q - 1, dtype=f64) for _ in range(2)]  # burn, time
+    path, nodes = path_tables(q)
+    counts = counts_table()
     rt = np.zeros(len(RIDGE_NAMES), dtype=f64)
-    moves, evals, mtow, status, message = _api.restricted_move_plan(
+    moves, status, message = _api.restricted_move_plan(
         flight.aircraft.engine_code, flight.aircraft.ac, rc, _options(flight, constrained=int(bool(constrained))),
-        *_flight_arrays(flight), node_h, node_v, dist, W, MOVE, kpath, ppath, path[0], path[1], path[2],
-        seg[0], seg[1], path[3], rt)
+        *flight_tables(flight), node_h, node_v, dist, W, MOVE, nodes, path, rt, counts)
     check_status(status, message)
-    _meaningful({"W(1,1)": W[:1, 0], "segment_burn": seg[0], "segment_time": seg[1], "weight": path[3]})
+    path, counts = path_columns(path, nodes), counts_of(counts)
+    _meaningful({"W(1,1)": W[:1, 0], "segment_burn": path["segment_burn"], "segment_time": path["segment_time"],
+                 "weight": path["weight"]})
     used = {name: float(x) for name, x in zip(RIDGE_NAMES, rt) if name not in _UNUSED}
     return RestrictedPlan(
         flight=flight, constrained=bool(constrained), node_altitude=node_h, node_velocity=node_v,
-        distance_nodes=dist, W=W, MOVE=MOVE, k_index=kpath, p_index=ppath,
-        density_altitude=path[0], pressure_altitude=path[2], tas=path[1],
-        segment_burn=seg[0], segment_time=seg[1], weight=path[3], ridge=used, moves=int(moves),
-        burn_evaluations=int(evals), mtow_exceeded=bool(mtow))
+        distance_nodes=dist, W=W, MOVE=MOVE, k_index=path["altitude_index"], p_index=path["velocity_index"],
+        density_altitude=path["density_altitude"], pressure_altitude=path["pressure_altitude"], tas=path["tas"],
+        segment_burn=path["segment_burn"], segment_time=path["segment_time"], weight=path["weight"],
+        ridge=used, moves=int(moves), burn_evaluations=counts["evaluations"],
+        mtow_exceeded=bool(counts["mtow_exceeded"]))
 
 
 def fly_profile(flight: Flight, distance: Sequence[float], altitude: Sequence[float],
